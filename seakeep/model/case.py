@@ -138,8 +138,12 @@ def case_from_source(source: Source) -> Case:
     root = Table(source, source.data)
     hull_key = root.string("hull")
     hull_path = source.path.parent / hull_key
-    if not hull_path.is_file():
+    if hull_path.is_dir():
+        raise root.error("hull", f"'{hull_key}' is a folder, not a hull file")
+    if not hull_path.exists():
         raise root.error("hull", f"hull file '{hull_key}' not found (looked for {hull_path})")
+    if hull_path.resolve() == source.path.resolve():
+        raise root.error("hull", f"'{hull_key}' is this case file itself: name the hull file")
     hull_source = load_toml(hull_path)
     hull = hull_from_source(hull_source)
     title = root.string("title", hull.name)

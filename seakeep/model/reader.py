@@ -16,7 +16,7 @@ from typing import Final, Literal, TypeGuard, TypeVar, overload
 import numpy as np
 
 from seakeep.errors import InputError
-from seakeep.model.source import Path_, Source
+from seakeep.model.source import Path_, Source, invisible
 
 
 class _Missing(enum.Enum):
@@ -60,7 +60,9 @@ class Table:
         """Raise on the first key that was never read."""
         for key in self.data:
             if key not in self._read:
-                raise self.error(key, f"unknown key '{key}'")
+                odd = invisible(key)
+                hidden = f" (it holds {', '.join(odd)}, which cannot be seen)" if odd else ""
+                raise self.error(key, f"unknown key '{key}'{hidden}")
 
     # -- scalars --------------------------------------------------------------------------
     def number(

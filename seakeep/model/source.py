@@ -9,8 +9,11 @@ with that map so validation code can say ``hull.toml:12: offsets.half_breadths[3
 from __future__ import annotations
 
 import hashlib
+import os
 import re
+import stat
 import tomllib
+import unicodedata
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -22,7 +25,9 @@ Path_ = tuple[str | int, ...]
 _TOML_POS = re.compile(r"\(at line (\d+), column (\d+)\)")
 _TABLE = re.compile(r"^\s*\[\s*([^\[\]]+?)\s*\]\s*$")
 _ARRAY_TABLE = re.compile(r"^\s*\[\[\s*([^\[\]]+?)\s*\]\]\s*$")
-_KEY = re.compile(r"^\s*([A-Za-z0-9_\-\"'. ]+?)\s*=\s*(.*)$")
+_PART = r"""(?:[A-Za-z0-9_\-]+|"(?:[^"\\]|\\.)*"|'[^']*')"""
+_KEY = re.compile(rf"^\s*({_PART}(?:\s*\.\s*{_PART})*)\s*=\s*(.*)$")
+_PARTS = re.compile(_PART)
 
 
 def format_path(path: Path_) -> str:
@@ -37,7 +42,29 @@ def format_path(path: Path_) -> str:
 
 
 def _split_key(text: str) -> list[str]:
-    return [p.strip().strip("\"'") for p in text.split(".")]
+    """The parts of a dotted key as TOML reads them (quoted parts may hold dots and escapes)."""
+    parts = []
+    for m in _PARTS.finditer(text):
+        part = m.group(0)
+        if part.startswith('"'):
+            try:
+                part = tomllib.loads(f"k = {part}")["k"]
+            except tomllib.TOMLDecodeError:
+                part = part[1:-1]
+        elif part.startswith("'"):
+            part = part[1:-1]
+        parts.append(part)
+    return parts
+
+
+def invisible(text: str) -> list[str]:
+    """The invisible and control characters of ``text``, named: ``U+200B ZERO WIDTH SPACE``."""
+    odd = dict.fromkeys(
+        ch
+        for ch in text
+        if not ch.isprintable() or (unicodedata.category(ch) in ("Cf", "Zs") and ch != " ")
+    )
+    return [f"U+{ord(ch):04X} {unicodedata.name(ch, 'a control character')}" for ch in odd]
 
 
 def _strip_comment(line: str) -> str:
@@ -148,19 +175,114 @@ class Source:
         )
 
 
+MAX_BYTES = 16 << 20  # an input file above 16 MiB is not a hull or a case (the S-175 is 20 kB)
+MAX_NESTING = 32  # brackets and braces inside one another; tomllib recurses on each
+MAX_KEY_PARTS = 32  # parts of one dotted key (a.b.c...): each is a nested table
+
+
+def read_text(path: Path) -> str:
+    """The UTF-8 text of a regular file of at most MAX_BYTES; never blocks on a FIFO or device."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_NOCTTY", 0))
+    except FileNotFoundError:
+        raise InputError("file not found", file=path) from None
+    except IsADirectoryError:
+        raise InputError("is a folder, not a TOML file", file=path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read file ({exc.strerror or exc})", file=path) from None
+    with os.fdopen(fd, "rb") as f:
+        info = os.fstat(f.fileno())
+        if stat.S_ISDIR(info.st_mode):
+            raise InputError("is a folder, not a TOML file", file=path)
+        if not stat.S_ISREG(info.st_mode):
+            raise InputError("is not a regular file (a FIFO, socket or device)", file=path)
+        if info.st_size > MAX_BYTES:
+            raise InputError(
+                f"is {info.st_size / 2**20:.0f} MiB; an input file may hold at most "
+                f"{MAX_BYTES >> 20} MiB",
+                file=path,
+            )
+        try:
+            raw = f.read(MAX_BYTES + 1)
+        except OSError as exc:
+            raise InputError(f"cannot read file ({exc.strerror or exc})", file=path) from None
+    if len(raw) > MAX_BYTES:
+        raise InputError(f"holds more than {MAX_BYTES >> 20} MiB", file=path)
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise InputError(
+            f"not UTF-8 text (byte {exc.start}: 0x{raw[exc.start]:02x})", file=path, line=line
+        ) from None
+
+
+def _check_depth(text: str, path: Path) -> None:
+    """Refuse nesting deeper than tomllib (or any reader) should follow, before parsing.
+
+    A 3 kB file of nested brackets exhausts the recursion limit; a 200 kB dotted key takes
+    gigabytes. Strings and comments are skipped, so a bracket inside a name does not count.
+    """
+    depth = parts = 0
+    line = 1
+    i, n = 0, len(text)
+    key_start = True  # at the start of a line's key, where dots separate key parts
+    while i < n:
+        ch = text[i]
+        if ch == "\n":
+            line += 1
+            parts = 0
+            key_start = depth == 0
+        elif ch == "#":
+            j = text.find("\n", i)
+            i = n if j < 0 else j
+            continue
+        elif ch in "\"'":
+            quote = text[i : i + 3] if text[i : i + 3] in ('"""', "'''") else ch
+            j = i + len(quote)
+            while True:
+                k = text.find(quote, j)
+                if k < 0:
+                    return  # unterminated: tomllib names the line
+                if quote[0] == '"' and _escaped(text, k):
+                    j = k + 1
+                    continue
+                break
+            line += text.count("\n", i, k)
+            i = k + len(quote)
+            continue
+        elif ch in "[{":
+            depth += 1
+            if depth > MAX_NESTING:
+                raise InputError(
+                    f"arrays or tables nested more than {MAX_NESTING} deep", file=path, line=line
+                )
+        elif ch in "]}":
+            depth = max(0, depth - 1)
+        elif ch == "=":
+            key_start = False
+        elif ch == "." and key_start:
+            parts += 1
+            if parts >= MAX_KEY_PARTS:
+                raise InputError(
+                    f"a dotted key of more than {MAX_KEY_PARTS} parts", file=path, line=line
+                )
+        i += 1
+
+
+def _escaped(text: str, k: int) -> bool:
+    backslashes = 0
+    while k > 0 and text[k - 1] == "\\":
+        backslashes += 1
+        k -= 1
+    return backslashes % 2 == 1
+
+
 def load_toml(path: str | Path) -> Source:
     """Read and parse a TOML file; syntax errors become :class:`InputError` with the line."""
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except OSError as exc:
-        raise InputError(f"cannot read file ({exc.strerror})", file=path) from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise InputError(f"not UTF-8 text (byte {exc.start})", file=path) from None
+    text = read_text(path)
+    _check_depth(text, path)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
@@ -169,4 +291,6 @@ def load_toml(path: str | Path) -> Source:
         line = int(m.group(1)) if m else None
         detail = _TOML_POS.sub("", message).strip()
         raise InputError(f"malformed TOML: {detail}", file=path, line=line) from None
+    except RecursionError:
+        raise InputError("nested too deeply to read", file=path) from None
     return Source(path=path, text=text, data=data, lines=key_lines(text))
