@@ -6,20 +6,24 @@ Tables go to stdout, messages and progress to stderr. Exit codes: 0 ok, 1 comput
 
 from __future__ import annotations
 
+import errno
 import functools
 import os
+import stat
+import sys
 import tempfile
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, ParamSpec, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, ParamSpec, TextIO, TypeVar
 
 import numpy as np
 import typer
 from rich.console import Console
-from rich.markup import escape
+from rich.text import Text
 
 from seakeep import __version__
 from seakeep.errors import InputError, SeakeepError
+from seakeep.report.text import literal
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
@@ -32,13 +36,93 @@ app = typer.Typer(
     help="Seakeeping analysis of ships: hydrostatics, sections, strip theory, "
     "RAOs, spectra and statistics.",
 )
-# No emoji shortcodes: a file name and line like "case.toml:100:" must print as written.
-out = Console(emoji=False)
-err = Console(stderr=True, emoji=False)
+
+
+class Stream:
+    """Standard output or error that cannot stop a run: a closed pipe (``| head``) or a full
+    disk ends what is printed, while the computation goes on and its results file is written.
+
+    The first failure is kept (``failure``) and the descriptor pointed at the null device, so
+    the interpreter's last flush cannot fail either.
+    """
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.failure: OSError | None = None
+
+    @property
+    def _stream(self) -> TextIO:
+        stream: TextIO = getattr(sys, self.name)
+        return stream
+
+    def write(self, text: str) -> int:
+        if self.failure is None:
+            try:
+                self._stream.write(text)
+                self._stream.flush()
+            except OSError as exc:
+                self._fail(exc)
+        return len(text)
+
+    def flush(self) -> None:
+        if self.failure is None:
+            try:
+                self._stream.flush()
+            except OSError as exc:
+                self._fail(exc)
+
+    def _fail(self, exc: OSError) -> None:
+        self.failure = exc
+        try:
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, self._stream.fileno())
+            os.close(null)
+        except (OSError, ValueError):  # not a real descriptor (a test runner's buffer)
+            pass
+
+    def isatty(self) -> bool:
+        try:
+            return self._stream.isatty()
+        except (OSError, ValueError):
+            return False
+
+    def fileno(self) -> int:
+        return self._stream.fileno()
+
+    @property
+    def encoding(self) -> str:
+        return getattr(self._stream, "encoding", None) or "utf-8"
+
+
+class LiteralConsole(Console):
+    """A console that prints text as written: no markup ("[bold]" in a hull name stays), no
+    emoji shortcodes ("case.toml:100:" stays), control characters shown as escapes."""
+
+    def __init__(self, stream: Stream) -> None:
+        super().__init__(file=stream, markup=False, emoji=False, highlight=False)  # type: ignore[arg-type]
+
+    def render_str(self, text: str, **kwargs: Any) -> Text:
+        return super().render_str(literal(text), **kwargs)
+
+
+stdout, stderr = Stream("stdout"), Stream("stderr")
+out = LiteralConsole(stdout)
+err = LiteralConsole(stderr)
+
+
+def say(label: str, text: str, style: str) -> None:
+    """One line on stderr: a styled label ("error:") and the text as written."""
+    err.print(Text.assemble((label, style), " ", literal(text)), soft_wrap=True)
+
+
+def one_line(text: str) -> str:
+    return literal(text).replace("\n", "\\n")
+
 
 InputFile = Annotated[Path, typer.Argument(help="hull or case file (TOML)", show_default=False)]
+# Taken as text: a Path would drop the trailing "/" of "-o out/" (a folder, not a file name).
 OutputFile = Annotated[
-    Path | None,
+    str | None,
     typer.Option("--output", "-o", help="results file (HDF5); default: <input name>.h5 here"),
 ]
 
@@ -59,27 +143,55 @@ def guarded(fn: Callable[_P, _R]) -> Callable[_P, _R]:
     @functools.wraps(fn)
     def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> _R:
         try:
-            return fn(*args, **kwargs)
+            result = fn(*args, **kwargs)
         except SeakeepError as exc:
             if DEBUG["on"]:
                 raise
-            err.print(f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+            if isinstance(exc, InputError):
+                exc = _in_file(exc, kwargs.get("file"))
+            say("error:", one_line(str(exc)), "bold red")
             raise typer.Exit(exc.exit_code) from None
-        except (typer.Exit, typer.Abort, KeyboardInterrupt):
+        except (typer.Exit, typer.Abort):
             raise
+        except KeyboardInterrupt:
+            say("interrupted", "(no results file was written)", "bold red")
+            raise typer.Exit(130) from None
         except Exception as exc:
             if DEBUG["on"]:
                 raise
             text = " ".join(str(exc).split()) or "no message"
-            err.print(
-                f"[bold red]computation failed:[/] {escape(text)} "
-                f"({type(exc).__name__}; run with --debug for the traceback)",
-                highlight=False,
-                soft_wrap=True,
+            say(
+                "computation failed:",
+                f"{one_line(text)} ({type(exc).__name__}; run with --debug for the traceback)",
+                "bold red",
             )
             raise typer.Exit(1) from None
+        _check_stdout()
+        return result
 
     return wrapper
+
+
+def _in_file(exc: InputError, file: object) -> InputError:
+    """An error raised without a file (a stage's check) names the command's input file."""
+    if exc.file is not None or (exc.key or "").startswith("-") or not isinstance(file, Path):
+        return exc
+    return InputError(exc.detail, file=file, key=exc.key, line=exc.line)
+
+
+def _check_stdout() -> None:
+    """After the results are written: a closed pipe is quiet, as shells expect; any other
+    failure to print the tables is an error."""
+    failure = stdout.failure
+    if failure is None or failure.errno == errno.EPIPE:
+        return
+    say(
+        "error:",
+        f"cannot print to standard output ({failure.strerror or failure}); "
+        "the results file was written",
+        "bold red",
+    )
+    raise typer.Exit(1)
 
 
 def _version(value: bool) -> None:
@@ -102,45 +214,68 @@ def callback(
         DEBUG["on"] = True
 
 
-def output_path(output: Path | None, inp: Path) -> Path:
-    return output if output is not None else Path(inp.stem + ".h5")
+def output_path(output: str | None, inp: Path) -> Path:
+    return Path(output) if output is not None else Path(inp.stem + ".h5")
 
 
-def prepare_output(output: Path | None, inp: Path, case: Case) -> Path:
+MAX_NAME = 255  # bytes of one file name (the common file-system limit)
+
+
+def prepare_output(output: str | None, inp: Path, case: Case) -> Path:
     """The results path, checked before anything is computed (an unusable one is bad input).
 
     The folder must exist and take a new file (a probe file is made and removed); the path must
-    not be a folder, a device or FIFO, nor any input file of the case.
+    not be a folder, a link, a device or FIFO, a read-only file, nor any input file of the case.
     """
-    path = output_path(output, inp)
     key = "--output"
-    if not str(output if output is not None else path).strip():
+    if output is not None and not output.strip():
         raise InputError("the results path is empty", key=key)
-    if path.is_dir() or str(output).endswith(("/", os.sep)):
-        raise InputError(
-            f"'{path}' is a folder: give a file name (e.g. {path / 'out.h5'})", key=key
-        )
+    if output is not None and (
+        output.endswith(("/", os.sep, "/.", "/..")) or output in (".", "..")
+    ):
+        raise InputError(f"'{output}' is a folder: give a file name", key=key)
+    path = output_path(output, inp)
+    if any(len(os.fsencode(part)) > MAX_NAME for part in path.parts):
+        raise InputError(f"a name in the path is longer than {MAX_NAME} bytes", key=key)
+    if len(os.fsencode(path)) > 4000:
+        raise InputError("the path is longer than 4000 bytes", key=key)
+    if path.is_symlink():
+        raise InputError(f"'{path}' is a symbolic link: give the path of the file itself", key=key)
+    if path.is_dir():
+        raise InputError(f"'{path}' is a folder: give a file name ({path / 'out.h5'}?)", key=key)
     parent = path.parent
     if not parent.exists():
         raise InputError(f"the folder '{parent}' does not exist", key=key)
     if not parent.is_dir():
         raise InputError(f"'{parent}' is not a folder", key=key)
-    if path.exists() and not path.is_file():
-        raise InputError(f"'{path}' exists and is not a regular file", key=key)
+    if path.exists():
+        mode = path.stat().st_mode
+        if not stat.S_ISREG(mode):
+            raise InputError(f"'{path}' exists and is not a regular file", key=key)
+        if not mode & stat.S_IWUSR or not os.access(path, os.W_OK):
+            raise InputError(f"'{path}' is read-only: it is kept; choose another file", key=key)
     resolved = path.resolve()
     for src in case.sources:
-        if src.path.resolve() == resolved:
+        if src.path.resolve() == resolved or _same_file(src.path, path):
             raise InputError(
                 f"'{path}' is an input file of the case ({src.path.name}): "
                 "choose another results file",
                 key=key,
             )
     try:
-        with tempfile.NamedTemporaryFile(dir=parent, prefix=f".{path.name}.", suffix=".probe"):
+        prefix = f".{path.name[:100]}."
+        with tempfile.NamedTemporaryFile(dir=parent, prefix=prefix, suffix=".probe"):
             pass
     except OSError as exc:
         raise InputError(f"cannot write in '{parent}' ({exc.strerror or exc})", key=key) from None
     return path
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return False
 
 
 def parse_range(text: str, option: str) -> np.ndarray:
@@ -185,7 +320,7 @@ def write_output(path: Path, case: Case, runs: Sequence[Sequence[object]]) -> No
         sources=case.sources,
         attrs={"rho": env.rho, "g": env.g, "water_depth": env.water_depth},
     )
-    err.print(f"wrote {escape(str(written))}", highlight=False)
+    err.print(f"wrote {written}")
 
 
 def per_condition(
@@ -201,7 +336,7 @@ def per_condition(
     results = []
     for c in one:
         if len(one) > 1:
-            out.print(f"[bold]Loading condition {escape(c.condition.name)}[/]", highlight=False)
+            out.print(Text.assemble((f"Loading condition {literal(c.condition.name)}", "bold")))
         results.append(solve(c))
     return results
 
@@ -209,12 +344,12 @@ def per_condition(
 def print_warnings(warnings: Iterable[str]) -> None:
     """WARNING lines on stderr."""
     for text in warnings:
-        err.print(f"[bold yellow]WARNING:[/] {escape(text)}", highlight=False, soft_wrap=True)
+        say("WARNING:", text, "bold yellow")
 
 
 def print_notes(notes: Iterable[object]) -> None:
     for note in notes:
-        err.print(f"[yellow]note:[/] {escape(str(note))}", highlight=False, soft_wrap=True)
+        say("note:", str(note), "yellow")
 
 
 class progress_bar:

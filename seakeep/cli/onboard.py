@@ -132,10 +132,7 @@ def exit_if_required_failed(runs: "list[CheckRun]") -> None:
     failed = [n for run in runs for n in run.required_failures]
     if not failed:
         return
-    from rich.markup import escape
+    from seakeep.cli.app import say
 
-    from seakeep.cli.app import err
-
-    names = escape(", ".join(dict.fromkeys(failed)))
-    err.print(f"[bold red]required criteria failed:[/] {names}", highlight=False, soft_wrap=True)
+    say("required criteria failed:", ", ".join(dict.fromkeys(failed)), "bold red")
     raise typer.Exit(EXIT_CRITERION_FAILED)

@@ -28,7 +28,7 @@ def run_all(file: CaseFile, output: OutputFile = None) -> None:
     _run(file, output)
 
 
-def _run(file: Path, output: Path | None) -> None:
+def _run(file: Path, output: str | None) -> None:
     from seakeep.cli.app import (
         per_condition,
         prepare_output,

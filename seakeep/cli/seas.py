@@ -32,7 +32,7 @@ def response(file: CaseFile, output: OutputFile = None) -> None:
     _response(file, output)
 
 
-def _spectrum(file: Path, output: Path | None) -> None:
+def _spectrum(file: Path, output: str | None) -> None:
     from seakeep.cli.app import prepare_output, write_output
     from seakeep.model.case import load_case
     from seakeep.stages.seas import run_spectrum
@@ -46,7 +46,7 @@ def _spectrum(file: Path, output: Path | None) -> None:
     write_output(target, case, [[run]])
 
 
-def _response(file: Path, output: Path | None) -> None:
+def _response(file: Path, output: str | None) -> None:
     from seakeep.cli.app import (
         per_condition,
         prepare_output,

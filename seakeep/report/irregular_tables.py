@@ -6,7 +6,6 @@ Rotations are shown in degrees (deg, deg/s, deg/s^2); files keep SI.
 from __future__ import annotations
 
 import numpy as np
-from rich.markup import escape
 from rich.table import Table
 
 from seakeep.conventions import DOF_NAMES
@@ -61,7 +60,7 @@ def wave_spectra_table(waves, sea_states, title: str) -> list[Table]:
         "variance error",
     ):
         left = col in ("sea state", "spectrum")
-        first.add_column(escape(col), justify="left" if left else "right")
+        first.add_column(col, justify="left" if left else "right")
     second = Table(title="Spectral moments (m_n = ∫ ωⁿ S dω on the grid)", title_justify="left")
     for col in (
         "sea state",
@@ -72,12 +71,12 @@ def wave_spectra_table(waves, sea_states, title: str) -> list[Table]:
         "S(ωp) [m² s]",
         "bandwidth",
     ):
-        second.add_column(escape(col), justify="left" if col == "sea state" else "right")
+        second.add_column(col, justify="left" if col == "sea state" else "right")
     m = waves.moments
     for i, sea in enumerate(sea_states):
         err = waves.variance_error[i]
         first.add_row(
-            escape(sea.name),
+            sea.name,
             _sea_label(sea),
             f"{waves.hs[i]:.4g}",
             f"{waves.tp[i]:.4g}",
@@ -88,7 +87,7 @@ def wave_spectra_table(waves, sea_states, title: str) -> list[Table]:
             style="yellow" if abs(err) > 0.01 else None,
         )
         second.add_row(
-            escape(sea.name),
+            sea.name,
             *(f"{m[n][i]:.4g}" for n in (0, 1, 2, 4)),
             f"{waves.peak_density[i]:.4g}",
             f"{waves.bandwidth[i]:.3f}",
@@ -128,7 +127,7 @@ def response_table(result, i: int, iu: int, ih: int, froude: np.ndarray) -> Tabl
     sea = result.sea_states[i]
     st = result.statistics
     table = Table(
-        title=f"Sea state '{escape(sea.name)}' ({_sea_label(sea)}): U = "
+        title=f"Sea state '{sea.name}' ({_sea_label(sea)}): U = "
         f"{result.speed[iu]:.4g} m/s (Fn {froude[iu]:.3f}), heading "
         f"{np.degrees(result.heading[ih]):.0f}°",
         title_justify="left",
@@ -142,14 +141,14 @@ def response_table(result, i: int, iu: int, ih: int, froude: np.ndarray) -> Tabl
         "sig. velocity",
         "sig. acceleration",
     ):
-        table.add_column(escape(col), justify="left" if col in ("response", "units") else "right")
+        table.add_column(col, justify="left" if col in ("response", "units") else "right")
     sig, mp, tz = st.significant[i, iu, ih], st.most_probable[i, iu, ih], st.tz[i, iu, ih]
     for name, unit, d, vel, acc in _rows(result.channels):
         quiet = abs(sig[d]) < NEGLIGIBLE
         cells = [_value(sig[d], unit), _value(mp[d], unit), "-" if quiet else f"{tz[d]:.4g}"]
         for k, suffix in ((vel, "/s"), (acc, "/s^2")):
             cells.append("" if k is None else f"{_value(sig[k], unit)} {_unit(unit, suffix)}")
-        table.add_row(escape(name), _unit(unit), *cells, style="dim" if quiet else None)
+        table.add_row(name, _unit(unit), *cells, style="dim" if quiet else None)
     return table
 
 
@@ -159,7 +158,7 @@ def exceedance_table(result, stats, lead: tuple, title: str) -> Table:
     n = result.number_exceeding(stats)[lead]
     total = stats.number_of_oscillations(result.duration)[lead]
     hours = result.duration / 3600.0
-    table = Table(title=f"Thresholds: {escape(title)}", title_justify="left")
+    table = Table(title=f"Thresholds: {title}", title_justify="left")
     for col in (
         "response",
         "threshold",
@@ -167,13 +166,13 @@ def exceedance_table(result, stats, lead: tuple, title: str) -> Table:
         f"oscillations in {hours:g} h",
         "above threshold",
     ):
-        table.add_column(escape(col), justify="left" if col == "response" else "right")
+        table.add_column(col, justify="left" if col == "response" else "right")
     th = result.thresholds
     for k, (label, value) in enumerate(zip(th.labels, th.values, strict=True)):
         unit = result.channels.units[th.index[k]]
         nt = total[th.index[k]]
         table.add_row(
-            escape(label),
+            label,
             f"{_value(value, unit)} {_unit(unit)}",
             f"{p[k]:.4g}",
             f"{nt:.4g}" if np.isfinite(nt) else "-",
@@ -201,13 +200,13 @@ def scatter_summary_table(result, iu: int, ih: int, froude: np.ndarray) -> Table
         "at Tp [s]",
         "mean significant (P-weighted)",
     ):
-        table.add_column(escape(col), justify="left" if col in ("response", "units") else "right")
+        table.add_column(col, justify="left" if col in ("response", "units") else "right")
     for name, unit, d, _, _ in _rows(result.channels):
         s = sig[..., d]
         a, b = np.unravel_index(int(np.argmax(s)), s.shape)
         quiet = abs(s[a, b]) < NEGLIGIBLE
         table.add_row(
-            escape(name),
+            name,
             _unit(unit),
             _value(s[a, b], unit),
             "-" if quiet else f"{sc.scatter.hs[a]:g}",

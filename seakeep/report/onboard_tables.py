@@ -7,23 +7,15 @@ from __future__ import annotations
 
 import numpy as np
 from rich.table import Table
-from rich.text import Text
 
 _NONE = "-"
 
 
-class _PlainTable(Table):
-    """A rich Table whose texts are taken literally: "[m/s]" or a user's "[bow]" are not
-    markup tags."""
-
-    def add_row(self, *cells, **kwargs) -> None:
-        super().add_row(*(Text(c) if isinstance(c, str) else c for c in cells), **kwargs)
-
-
 def _table(title: str, columns: tuple[str, ...], left: int = 0) -> Table:
-    table = _PlainTable(title=Text(title), title_justify="left")
+    # The consoles take no markup (seakeep.cli.app): "[m/s]" or a user's "[bow]" print as such.
+    table = Table(title=title, title_justify="left")
     for i, col in enumerate(columns):
-        table.add_column(Text(col), justify="left" if i < left else "right")
+        table.add_column(col, justify="left" if i < left else "right")
     return table
 
 
@@ -285,7 +277,7 @@ def criteria_table(criteria) -> Table:
             "yes" if c.required else "no",
             f"[{sources.index(c.source) + 1}]",
         )
-    table.caption = Text("  ".join(f"[{i + 1}] {s}" for i, s in enumerate(sources)))
+    table.caption = "  ".join(f"[{i + 1}] {s}" for i, s in enumerate(sources))
     table.caption_justify = "left"
     return table
 

@@ -7,7 +7,6 @@ from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from rich import box
-from rich.markup import escape
 from rich.table import Table
 
 from seakeep.hydrostatics import QUANTITIES, Hydrostatics
@@ -88,7 +87,7 @@ def variables_table(group: str, variables: Mapping[str, StoredVariableLike]) -> 
     """What a results group holds: name, dims, shape, units and a value summary."""
     table = Table(title=f"/{group}", title_justify="left")
     for col in ("name", "dims", "shape", "units", "values"):
-        table.add_column(escape(col), justify="right" if col == "values" else "left")
+        table.add_column(col, justify="right" if col == "values" else "left")
     for name, var in variables.items():
         table.add_row(
             name,
@@ -133,7 +132,7 @@ def sections_table(run: SectionsRunLike, omega_index: int | None = None) -> list
             padding=(0, 1),
         )
         for col in ("x [m]", "ξ", "Ca22", "Cb22", "Ca33", "Cb33", "Ca44", "Cb44", "Ā33"):
-            table.add_column(escape(col), justify="right")
+            table.add_column(col, justify="right")
         for i in range(len(run.sections)):
             ra = run.rho * area[i]
             mu, lam = res.added_mass[i, iw], res.damping[i, iw]
@@ -177,7 +176,7 @@ def rao_peaks_table(result: RaoResult, froude: np.ndarray, lpp: float, iu: int, 
         title_justify="left",
     )
     for col in ("dof", "peak", "units", "/(kζa)", "ω", "ωe", "T", "λ/Lpp", "phase°"):
-        table.add_column(escape(col), justify="left" if col in ("dof", "units") else "right")
+        table.add_column(col, justify="left" if col in ("dof", "units") else "right")
     rao = result.rao[iu, ih]
     valid = strip.valid[iu, ih]
     k = omega**2 / strip.g
@@ -212,13 +211,13 @@ def natural_periods_table(result: RaoResult) -> Table:
         title_justify="left",
     )
     for col in ("mode", "ω_n [rad/s]", "T_n [s]", "added mass", "damping ratio ζ", "ν [1/s]"):
-        table.add_column(escape(col), justify="left" if col == "mode" else "right")
+        table.add_column(col, justify="left" if col == "mode" else "right")
     dof = {"heave": 2, "roll": 3, "pitch": 4}
     for name, mode in result.natural.items():
         if mode is None:
             stiff = result.strip.hydrostatic_stiffness[dof[name], dof[name]]
             why = "no restoring (C <= 0)" if stiff <= 0 else "outside the computed ω range"
-            table.add_row(name, "-", "-", escape(why), "-", "-", style="dim")
+            table.add_row(name, "-", "-", why, "-", "-", style="dim")
             continue
         table.add_row(
             name,
