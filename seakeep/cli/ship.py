@@ -46,7 +46,7 @@ def hydrostatics(
     from seakeep.model.case import load_input
     from seakeep.stages.ship import run_hydrostatics
 
-    grid = parse_range(draughts, "--draughts") if draughts else None
+    grid = parse_range(draughts, "--draughts") if draughts is not None else None
     if draught is not None:
         grid = parse_range(repr(draught), "--draught")
     case = load_input(file)
@@ -98,7 +98,7 @@ def sections(
         settings = replace(settings, method=method)
     if stations is not None:
         settings = replace(settings, stations=_stations_option(stations, case.hull))
-    grid = parse_range(omega, "--omega") if omega else None
+    grid = parse_range(omega, "--omega") if omega is not None else None
     if grid is not None and np.any(grid <= 0):
         raise InputError("frequencies must be positive", key="--omega")
 

@@ -26,14 +26,49 @@ class Solution:
     far: np.ndarray  # (nw, nrhs) C_+ with phi -> i C_+ e^{Kz - iKy} as y -> +inf
 
 
+BLOCK_BYTES = 64 << 20  # memory of the (frequency, panel, panel) arrays of one block of solves
+_BLOCK_ARRAYS = 8  # complex M x M arrays alive per frequency: wave S, D of both parities, S, D, A
+
+
+def block_size(panels: int) -> int:
+    """Frequencies solved at once: the peak memory stays near BLOCK_BYTES for any grid."""
+    return max(1, BLOCK_BYTES // (_BLOCK_ARRAYS * 16 * panels * panels))
+
+
 def solve_parities(
     geo: SectionGeometry, K: np.ndarray, rhs: dict[float, np.ndarray], rank: dict | None = None
 ) -> dict[float, Solution]:
     """Solve both parities for rhs[parity] of shape (nw, N, nrhs) (or (N, nrhs), broadcast).
 
-    `rank` = rankine(geo, 1.0) may be passed when already computed.
+    `rank` = rankine(geo, 1.0) may be passed when already computed. The frequencies are solved
+    in blocks (block_size), so 100000 of them need no more memory than a few hundred.
     """
     rank = rankine(geo, image=1.0) if rank is None else rank
+    step = block_size(geo.mid.size)
+    if K.size <= step:
+        return _solve_block(geo, K, rhs, rank)
+    blocks = [
+        _solve_block(
+            geo,
+            K[i : i + step],
+            {p: (b[i : i + step] if b.ndim == 3 else b) for p, b in rhs.items()},
+            rank,
+        )
+        for i in range(0, K.size, step)
+    ]
+    return {
+        p: Solution(
+            sigma=np.concatenate([b[p].sigma for b in blocks]),
+            phi=np.concatenate([b[p].phi for b in blocks]),
+            far=np.concatenate([b[p].far for b in blocks]),
+        )
+        for p in rhs
+    }
+
+
+def _solve_block(
+    geo: SectionGeometry, K: np.ndarray, rhs: dict[float, np.ndarray], rank: dict
+) -> dict[float, Solution]:
     wave = wave_matrices(geo.wave, K)
     weights = far_field_weights(geo, K)
     nh, m = geo.n_hull, geo.mid.size
