@@ -27,6 +27,7 @@ from seakeep.report.text import literal
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
+    from seakeep.stages.budget import Estimate
 
 app = typer.Typer(
     add_completion=False,
@@ -128,6 +129,7 @@ OutputFile = Annotated[
 
 
 DEBUG = {"on": os.environ.get("SEAKEEP_DEBUG", "") not in ("", "0")}
+LIMITS: dict[str, float | None] = {"minutes": None, "gib": None}  # --max-time, --max-memory
 
 _P = ParamSpec("_P")
 _R = TypeVar("_R")
@@ -208,10 +210,38 @@ def callback(
     debug: Annotated[
         bool, typer.Option("--debug", help="show the traceback of a failure (also SEAKEEP_DEBUG=1)")
     ] = False,
+    max_time: Annotated[
+        float | None,
+        typer.Option(
+            "--max-time", min=0.01, help="refuse jobs estimated longer [min] (default 30)"
+        ),
+    ] = None,
+    max_memory: Annotated[
+        float | None,
+        typer.Option(
+            "--max-memory",
+            min=0.01,
+            help="refuse jobs estimated larger [GiB] (default half the memory, at most 8)",
+        ),
+    ] = None,
 ) -> None:
     """seakeep command line."""
     if debug:
         DEBUG["on"] = True
+    LIMITS["minutes"], LIMITS["gib"] = max_time, max_memory
+
+
+def within_budget(case: Case, *estimates: Estimate) -> None:
+    """Refuse a job beyond the budget before solving it (seakeep.stages.budget)."""
+    from seakeep.stages.budget import Budget, check_budget
+
+    default = Budget.default()
+    minutes, gib = LIMITS["minutes"], LIMITS["gib"]
+    budget = Budget(
+        seconds=default.seconds if minutes is None else minutes * 60,
+        bytes=default.bytes if gib is None else gib * 2**30,
+    )
+    check_budget(case, estimates, budget)
 
 
 def output_path(output: str | None, inp: Path) -> Path:

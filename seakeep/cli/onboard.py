@@ -61,14 +61,17 @@ def _command(file: Path, output, name: str) -> None:
         prepare_output,
         print_notes,
         progress_bar,
+        within_budget,
         write_output,
     )
     from seakeep.model.case import load_case
+    from seakeep.stages.budget import rao_cost
     from seakeep.stages.ship import run_rao
 
     check_inputs, run_stage, show = _stage(name)
     case = load_case(file)
     target = prepare_output(output, file, case)
+    within_budget(case, rao_cost(case))
 
     def solve(one: "Case") -> list:
         with progress_bar("strip theory") as tick:

@@ -33,15 +33,18 @@ def _run(file: Path, output: str | None) -> None:
         per_condition,
         prepare_output,
         progress_bar,
+        within_budget,
         write_output,
     )
     from seakeep.model.case import load_case
+    from seakeep.stages.budget import run_cost
     from seakeep.stages.plan import check_inputs, compute, stage_plan, written_stages
 
     case = load_case(file)
 
     target = prepare_output(output, file, case)
     plan = stage_plan(case)
+    within_budget(case, *run_cost(case, plan))
 
     def solve(one: "Case") -> dict[str, object]:
         with progress_bar("seakeep run") as tick:

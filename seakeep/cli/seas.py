@@ -52,14 +52,17 @@ def _response(file: Path, output: str | None) -> None:
         prepare_output,
         print_notes,
         progress_bar,
+        within_budget,
         write_output,
     )
     from seakeep.model.case import load_case
+    from seakeep.stages.budget import rao_cost
     from seakeep.stages.seas import check_response_inputs, run_response
 
     case = load_case(file)
 
     target = prepare_output(output, file, case)
+    within_budget(case, rao_cost(case))
 
     def solve(one: "Case") -> list:
         with progress_bar("strip theory") as tick:

@@ -22,6 +22,7 @@ from seakeep.cli.app import (
     print_notes,
     print_warnings,
     progress_bar,
+    within_budget,
     write_output,
 )
 from seakeep.errors import InputError
@@ -44,6 +45,7 @@ def hydrostatics(
 ) -> None:
     """Hydrostatic particulars at a draught, or curves of form over a draught range."""
     from seakeep.model.case import load_input
+    from seakeep.stages.budget import hydrostatics_cost
     from seakeep.stages.ship import run_hydrostatics
 
     grid = parse_range(draughts, "--draughts") if draughts is not None else None
@@ -51,6 +53,12 @@ def hydrostatics(
         grid = parse_range(repr(draught), "--draught")
     case = load_input(file)
     target = prepare_output(output, file, case)
+    if grid is not None:
+        within_budget(case, hydrostatics_cost(case, grid, "--draughts"))
+    else:
+        within_budget(
+            case, hydrostatics_cost(case, case.hydrostatics.draughts, "hydrostatics.draughts")
+        )
 
     def solve(one: "Case") -> "list[HydrostaticsRun]":
         run = run_hydrostatics(one, grid)
@@ -86,6 +94,7 @@ def sections(
     from dataclasses import replace
 
     from seakeep.model.case import load_input
+    from seakeep.stages.budget import sections_cost
     from seakeep.stages.ship import run_sections
 
     case = load_input(file)
@@ -101,6 +110,16 @@ def sections(
     grid = parse_range(omega, "--omega") if omega is not None else None
     if grid is not None and np.any(grid <= 0):
         raise InputError("frequencies must be positive", key="--omega")
+    within_budget(
+        case,
+        sections_cost(
+            case,
+            settings,
+            grid,
+            "--omega" if grid is not None else "sections.omega",
+            "--stations" if stations is not None else "sections.stations",
+        ),
+    )
 
     def solve(one: "Case") -> "list[SectionsRun]":
         with progress_bar("sections") as tick:
@@ -142,11 +161,13 @@ def rao(
 ) -> None:
     """Strip theory and RAOs for every frequency, speed and heading of the case."""
     from seakeep.model.case import load_case
+    from seakeep.stages.budget import rao_cost
     from seakeep.stages.ship import run_rao
 
     case = load_case(file)
 
     target = prepare_output(output, file, case)
+    within_budget(case, rao_cost(case))
 
     def solve(one: "Case") -> "list[RaoRun]":
         with progress_bar("strip theory") as tick:

@@ -1,0 +1,193 @@
+"""What a job will cost, estimated before solving, and the budget it must fit.
+
+A typing slip (``num = 100000`` for 100, 401 strips with 2000 grid points) should not start
+an hour of work or take the machine's memory. Each stage's cost is counted in its units of work
+(draughts x stations, strips x section frequencies x panels², wave frequencies x speeds x
+headings x strips) times a unit cost measured on the 2-core reference machine by
+``benchmarks/bench_budget.py``, which prints estimate and measurement side by side. The
+estimates aim at the right order of magnitude; the budget (default 30 minutes, and half the
+memory of the machine up to 8 GiB) refuses only jobs far beyond a normal one, and
+``seakeep --max-time MIN --max-memory GIB`` raises it.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from seakeep.errors import InputError
+from seakeep.sections import DEFAULT_SEGMENTS
+
+if TYPE_CHECKING:
+    from seakeep.model.case import Case
+    from seakeep.model.settings import SectionSettings
+
+# Unit costs on the reference machine (benchmarks/bench_budget.py measures them).
+SECONDS_PER_DRAUGHT_STATION = 1.3e-3  # hydrostatics: one draught of one station
+SECONDS_PER_SECTION_SOLVE = 3.0e-4  # one strip at one frequency, DEFAULT_SEGMENTS panels
+SECONDS_PER_STRIP_WAVE = 3.0e-5  # one strip at one (frequency, speed, heading)
+BYTES_PER_SECTION_SOLVE = 6_000  # coefficients, wave amplitudes and potentials kept
+BYTES_PER_STRIP_WAVE = 600  # forces, motions and derived channels per strip and wave
+BYTES_PER_WAVE = 20_000  # per (frequency, speed, heading): RAOs, points, statistics
+BASE_BYTES = 300 << 20  # the interpreter, numpy, scipy and the section blocks
+
+DEFAULT_MINUTES = 30.0
+MAX_DEFAULT_GIB = 8.0
+
+
+@dataclass(frozen=True)
+class Budget:
+    seconds: float
+    bytes: float
+
+    @classmethod
+    def default(cls) -> Budget:
+        return cls(DEFAULT_MINUTES * 60, default_memory())
+
+
+def default_memory() -> float:
+    """Half the machine's memory, at most MAX_DEFAULT_GIB."""
+    try:
+        physical = float(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES"))
+    except (ValueError, OSError, AttributeError):
+        physical = 2 * MAX_DEFAULT_GIB * 2**30
+    return min(MAX_DEFAULT_GIB * 2**30, physical / 2)
+
+
+@dataclass(frozen=True)
+class Driver:
+    """One factor of a job's size: how many, of what, set by which key."""
+
+    count: int
+    what: str
+    key: str  # the case-file key (or option) that sets it
+
+
+@dataclass(frozen=True)
+class Estimate:
+    stage: str
+    seconds: float
+    bytes: float
+    drivers: tuple[Driver, ...]
+
+
+def hydrostatics_cost(case: Case, draughts: np.ndarray | None, key: str) -> Estimate:
+    count = 1 if draughts is None else int(np.asarray(draughts).size)
+    stations = len(case.hull.stations)
+    n = count * len(case.conditions)
+    return Estimate(
+        "hydrostatics",
+        SECONDS_PER_DRAUGHT_STATION * n * stations,
+        0.0,
+        (Driver(count, "draughts", key), Driver(stations, "hull stations", "offsets.stations")),
+    )
+
+
+def _panel_factor(settings: SectionSettings) -> float:
+    segments = settings.segments or DEFAULT_SEGMENTS
+    return float((segments / DEFAULT_SEGMENTS) ** 2)
+
+
+def sections_cost(
+    case: Case,
+    settings: SectionSettings,
+    omega: np.ndarray | int | None,
+    key: str = "sections.omega",
+    strips_key: str = "sections.stations",
+) -> Estimate:
+    """``omega``: the section frequencies, or their count; None: the default grid."""
+    if omega is None:
+        omega = settings.omega
+    if omega is None:
+        from seakeep.stages.ship import default_section_omegas
+
+        omega = default_section_omegas(case.hull, case.environment.g)
+    frequencies = omega if isinstance(omega, int) else int(np.asarray(omega).size)
+    strips = case.hull.strip_positions(settings.stations).size
+    solves = strips * frequencies * len(case.conditions)
+    return Estimate(
+        "sections",
+        SECONDS_PER_SECTION_SOLVE * solves * _panel_factor(settings),
+        BYTES_PER_SECTION_SOLVE * solves * _panel_factor(settings) ** 0.5,
+        (
+            Driver(frequencies, "section frequencies", key),
+            Driver(strips, "strips", strips_key),
+        ),
+    )
+
+
+def rao_cost(case: Case) -> Estimate:
+    """Section solves on the |ωe| grid, then strip theory at every wave."""
+    rao = case.rao
+    if rao is None:
+        return Estimate("rao", 0.0, 0.0, ())
+    given = case.source.data.get("rao", {})
+    freq_key = next((k for k in ("omega", "wavelength_ratio", "periods") if k in given), "omega")
+    speed_key = next((k for k in ("froude", "knots", "speeds") if k in given), "froude")
+    strips = case.hull.strip_positions(case.sections.stations).size
+    waves = rao.omega.size * rao.speed.size * rao.heading.size
+    n = len(case.conditions)
+    sections = sections_cost(case, case.sections, rao.grid_points, "rao.grid_points")
+    return Estimate(
+        "rao",
+        sections.seconds + SECONDS_PER_STRIP_WAVE * waves * strips * n,
+        sections.bytes + (BYTES_PER_WAVE + BYTES_PER_STRIP_WAVE * strips) * waves * n,
+        (
+            Driver(rao.omega.size, "wave frequencies", f"rao.{freq_key}"),
+            Driver(rao.speed.size, "speeds", f"rao.{speed_key}"),
+            Driver(rao.heading.size, "headings", "rao.headings"),
+            Driver(strips, "strips", "sections.stations"),
+            Driver(rao.grid_points, "section frequencies", "rao.grid_points"),
+        ),
+    )
+
+
+def _minutes(seconds: float) -> str:
+    return f"{seconds / 3600:.1f} h" if seconds > 5400 else f"{seconds / 60:.0f} min"
+
+
+def _gib(size: float) -> str:
+    return f"{size / 2**30:.1f} GiB"
+
+
+def check_budget(case: Case, estimates: Iterable[Estimate], budget: Budget) -> None:
+    """Refuse, before solving, a job whose estimate exceeds the budget (exit 2), naming the
+    keys that set its size and the option that raises the budget."""
+    estimates = list(estimates)
+    seconds = sum(e.seconds for e in estimates)
+    size = BASE_BYTES + sum(e.bytes for e in estimates)
+    over = []
+    if seconds > budget.seconds:
+        over.append(f"about {_minutes(seconds)} (budget {_minutes(budget.seconds)}, --max-time)")
+    if size > budget.bytes:
+        over.append(f"about {_gib(size)} of memory (budget {_gib(budget.bytes)}, --max-memory)")
+    if not over:
+        return
+    worst = max(estimates, key=lambda e: e.seconds if seconds > budget.seconds else e.bytes)
+    drivers = sorted(worst.drivers, key=lambda d: -d.count)
+    sizes = " x ".join(f"{d.count} {d.what} ({d.key})" for d in drivers if d.count > 1)
+    key = drivers[0].key if drivers else None
+    where = case.source if key and not key.startswith("-") else None
+    path = tuple(key.split(".")) if key and where is not None else ()
+    raise InputError(
+        f"this job would take {' and '.join(over)}: {worst.stage} of {sizes}; reduce "
+        f"{', '.join(d.key for d in drivers[:2])} or raise the budget",
+        file=case.path if where is not None else None,
+        key=key,
+        line=where.line_of(path) if where is not None and path else None,
+    )
+
+
+def run_cost(case: Case, plan: tuple[str, ...]) -> list[Estimate]:
+    """The stages of `seakeep run` that cost anything: hydrostatics, sections, the RAOs."""
+    draughts = case.hydrostatics.draughts
+    out = [hydrostatics_cost(case, draughts, "hydrostatics.draughts")]
+    if "sections" in plan:
+        out.append(sections_cost(case, case.sections, None))
+    if "rao" in plan:
+        out.append(rao_cost(case))
+    return out
