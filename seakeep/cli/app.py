@@ -236,3 +236,9 @@ class progress_bar:
 
     def __exit__(self, *exc: object) -> None:
         self._bar.stop()
+
+
+def print_input_warnings(case: Case) -> None:
+    """The warnings of reading the input (unusual values, each naming file, line and key),
+    printed once, right after loading, before anything is computed."""
+    print_warnings(case.warnings)

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from seakeep.cli.app import OutputFile, app, guarded
+from seakeep.cli.app import OutputFile, app, guarded, print_input_warnings
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
@@ -68,6 +68,7 @@ def _command(file: Path, output, name: str) -> None:
 
     check_inputs, run_stage, show = _stage(name)
     case = load_case(file)
+    print_input_warnings(case)
     target = prepare_output(output, file, case)
 
     def solve(one: "Case") -> list:

@@ -12,7 +12,7 @@ from typing import TYPE_CHECKING, Annotated, cast
 
 import typer
 
-from seakeep.cli.app import OutputFile, app, guarded
+from seakeep.cli.app import OutputFile, app, guarded, print_input_warnings
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
@@ -39,6 +39,7 @@ def _run(file: Path, output: Path | None) -> None:
     from seakeep.stages.plan import check_inputs, compute, stage_plan, written_stages
 
     case = load_case(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
     plan = stage_plan(case)

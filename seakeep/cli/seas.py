@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from seakeep.cli.app import OutputFile, app, guarded, print_warnings
+from seakeep.cli.app import OutputFile, app, guarded, print_input_warnings, print_warnings
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
@@ -38,6 +38,7 @@ def _spectrum(file: Path, output: Path | None) -> None:
     from seakeep.stages.seas import run_spectrum
 
     case = load_case(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
     run = run_spectrum(case)
@@ -58,6 +59,7 @@ def _response(file: Path, output: Path | None) -> None:
     from seakeep.stages.seas import check_response_inputs, run_response
 
     case = load_case(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
 

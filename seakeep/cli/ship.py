@@ -19,6 +19,7 @@ from seakeep.cli.app import (
     parse_range,
     per_condition,
     prepare_output,
+    print_input_warnings,
     print_notes,
     print_warnings,
     progress_bar,
@@ -50,6 +51,7 @@ def hydrostatics(
     if draught is not None:
         grid = parse_range(repr(draught), "--draught")
     case = load_input(file)
+    print_input_warnings(case)
     target = prepare_output(output, file, case)
 
     def solve(one: "Case") -> "list[HydrostaticsRun]":
@@ -89,6 +91,7 @@ def sections(
     from seakeep.stages.ship import run_sections
 
     case = load_input(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
     settings = case.sections
@@ -145,6 +148,7 @@ def rao(
     from seakeep.stages.ship import run_rao
 
     case = load_case(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
 

@@ -79,7 +79,9 @@ class Case:
     Each stage's settings are there whether or not the file has the stage's table (then with
     their defaults); ``tables`` names the stage tables the file gives, which decides what
     `seakeep run` runs. ``rao`` is None when the file has no [rao] table (it has no defaults:
-    the wave frequencies, speeds and headings are the user's choice).
+    the wave frequencies, speeds and headings are the user's choice). ``warnings`` are the
+    readers' warnings of unusual but possible values (seakeep.model.plausibility), which the
+    CLI prints once, right after loading; impossible values are InputErrors.
     """
 
     path: Path
@@ -102,6 +104,7 @@ class Case:
     criteria: tuple[Criterion, ...] = ()
     title: str = ""
     tables: frozenset[str] = frozenset()
+    warnings: tuple[str, ...] = ()  # unusual (not impossible) input, each `file:line: key: ...`
 
     @property
     def sources(self) -> tuple[Source, ...]:
@@ -178,6 +181,7 @@ def case_from_source(source: Source) -> Case:
         scatter=scatter,
         criteria=criteria,
         tables=tables,
+        warnings=hull.warnings,
         **settings,
     )
 
@@ -247,6 +251,7 @@ def case_for_hull(source: Source) -> Case:
         conditions=(design_condition(hull),),
         title=hull.name,
         tables=frozenset({"hydrostatics"}),
+        warnings=hull.warnings,
     )
 
 

@@ -72,6 +72,7 @@ class Hull:
     mass: MassProperties
     source: str = ""
     notes: tuple[str, ...] = field(default=())
+    warnings: tuple[str, ...] = ()  # unusual (not impossible) input, each `file:line: key: ...`
 
     @property
     def station_x(self) -> np.ndarray:

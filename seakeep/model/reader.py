@@ -45,6 +45,11 @@ class Table:
         path = self.path if key is None else (*self.path, key)
         return self.source.error(path, message)
 
+    def warning(self, key: str | int | None, message: str) -> str:
+        """A warning about ``key`` (unusual, not impossible), located like :meth:`error`."""
+        path = self.path if key is None else (*self.path, key)
+        return self.source.warning(path, message)
+
     def has(self, key: str) -> bool:
         return key in self.data
 

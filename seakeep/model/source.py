@@ -147,6 +147,10 @@ class Source:
             message, file=self.path, key=format_path(path) or None, line=self.line_of(path)
         )
 
+    def warning(self, path: Path_, message: str) -> str:
+        """A warning's text about ``path``, located as an error is: ``file:line: key: ...``."""
+        return str(self.error(path, message))
+
 
 def load_toml(path: str | Path) -> Source:
     """Read and parse a TOML file; syntax errors become :class:`InputError` with the line."""
