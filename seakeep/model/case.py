@@ -146,8 +146,10 @@ def case_from_source(source: Source) -> Case:
     hull_source = load_toml(hull_path)
     hull = hull_from_source(hull_source)
     title = root.string("title", hull.name)
-    env = read_environment(root.table("environment"))
-    conditions = read_conditions(root.table("condition"), root.tables("conditions"), hull, root)
+    env, env_warnings = read_environment(root.table("environment"))
+    conditions, condition_warnings = read_conditions(
+        root.table("condition"), root.tables("conditions"), hull, root, env
+    )
     for c in conditions:
         check_sections(hull, hull_source, c.draught)
     hydro = _hydrostatics(root.table("hydrostatics"), hull)
@@ -181,7 +183,11 @@ def case_from_source(source: Source) -> Case:
         scatter=scatter,
         criteria=criteria,
         tables=tables,
-        warnings=hull.warnings,
+        warnings=(
+            *hull.warnings,
+            *env_warnings,
+            *condition_warnings,
+        ),
         **settings,
     )
 

@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 
 from seakeep.conventions import G_DEFAULT, RHO_DEFAULT
+from seakeep.model import plausibility
 from seakeep.model.hull import Hull
 from seakeep.model.reader import Table
 
@@ -87,9 +88,10 @@ def design_condition(hull: Hull) -> LoadingCondition:
     )
 
 
-def read_environment(t: Table | None) -> Environment:
+def read_environment(t: Table | None) -> tuple[Environment, tuple[str, ...]]:
+    """The environment and the warnings of its values."""
     if t is None:
-        return Environment()
+        return Environment(), ()
     g = t.number("g", G_DEFAULT, positive=True, unit="m/s^2")
     rho = t.number("rho", RHO_DEFAULT, positive=True, unit="kg/m^3")
     if t.has("water_depth"):
@@ -99,36 +101,49 @@ def read_environment(t: Table | None) -> Environment:
         )
     t.finish()
     if not 0.5 < rho / 1000 < 2:
-        raise t.error("rho", f"{rho:g} kg/m^3 is not a water density (is it in t/m^3?)")
-    return Environment(g=g, rho=rho)
+        raise t.error(
+            "rho",
+            f"{rho:g} kg/m^3 is not a water density (fresh water 1000, sea water 1025 kg/m^3; "
+            "accepted 500 ... 2000): is it in t/m^3?",
+        )
+    plausibility.check_gravity(t, g)
+    return Environment(g=g, rho=rho), plausibility.check_density(t, rho)
 
 
 def read_conditions(
-    single: Table | None, listed: list[Table], hull: Hull, root: Table
-) -> tuple[LoadingCondition, ...]:
-    """``[condition]`` or ``[[conditions]]`` (not both); none: the hull's design condition."""
+    single: Table | None, listed: list[Table], hull: Hull, root: Table, env: Environment
+) -> tuple[tuple[LoadingCondition, ...], tuple[str, ...]]:
+    """``[condition]`` or ``[[conditions]]`` (not both); none: the hull's design condition.
+
+    With the warnings of the values the tables give (the hull's own are the hull's).
+    """
     if single is not None and listed:
         raise root.error(
             "conditions", "give one [condition] table or [[conditions]] tables, not both"
         )
     if single is not None:
-        return (_condition(single, hull, "design"),)
+        c, given = _condition(single, hull, "design", env)
+        return (c,), given
     if not listed:
-        return (design_condition(hull),)
+        return (design_condition(hull),), ()
     out: list[LoadingCondition] = []
+    warnings: tuple[str, ...] = ()
     first: dict[str, int] = {}
     for i, t in enumerate(listed):
-        c = _condition(t, hull, None)
+        c, more = _condition(t, hull, None, env)
         if c.name in first:
             raise t.error(
                 "name", f"condition name '{c.name}' is already used by conditions[{first[c.name]}]"
             )
         first[c.name] = i
         out.append(c)
-    return tuple(out)
+        warnings += more
+    return tuple(out), warnings
 
 
-def _condition(t: Table, hull: Hull, default_name: str | None) -> LoadingCondition:
+def _condition(
+    t: Table, hull: Hull, default_name: str | None, env: Environment
+) -> tuple[LoadingCondition, tuple[str, ...]]:
     base = hull.mass
     name = t.string("name") if default_name is None else t.string("name", default_name)
     if not name.strip():
@@ -137,6 +152,12 @@ def _condition(t: Table, hull: Hull, default_name: str | None) -> LoadingConditi
     if draught > hull.depth:
         raise t.error("draught", f"draught {draught:g} m is above the depth {hull.depth:g} m")
     trim = t.number("trim", 0.0, unit="m")
+    warnings: tuple[str, ...] = ()
+    if t.has("draught"):
+        warnings += plausibility.check_draught_ratio(t, "draught", hull.beam, draught)
+    if t.has("draught") or t.has("trim"):
+        key = "trim" if t.has("trim") and trim else "draught"
+        plausibility.check_floating(hull, t.source, draught, trim, (t, key))
     notes = [n for n in base.defaults if not _overridden(n, t)]
     kg = _kg(t, draught, base.kg)
     mass = _mass(t, base.mass)
@@ -147,7 +168,14 @@ def _condition(t: Table, hull: Hull, default_name: str | None) -> LoadingConditi
     }
     products = {k: t.number(k, 0.0, unit="kg m^2") for k in ("ixy", "ixz", "iyz")}
     t.finish()
-    return LoadingCondition(
+    warnings += plausibility.check_mass(
+        t, hull, kg=kg, lcg=lcg, mass=mass, radii=radii, rho=env.rho, water="in water of"
+    )
+    given = {k: v for k, v in products.items() if t.has(k)}
+    if given:
+        m = mass if mass is not None else env.rho * plausibility.volume(hull, draught, trim)[0]
+        plausibility.check_products(t, m, radii, given, displaced=mass is None)
+    condition = LoadingCondition(
         name=name,
         draught=draught,
         kg=kg,
@@ -158,6 +186,7 @@ def _condition(t: Table, hull: Hull, default_name: str | None) -> LoadingConditi
         **radii,
         **products,
     )
+    return condition, warnings
 
 
 def _overridden(note: str, t: Table) -> bool:

@@ -15,11 +15,13 @@ contours are taken as the polylines they are (they describe knuckles and chines 
 from __future__ import annotations
 
 import itertools
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
+from seakeep.model import plausibility
 from seakeep.model.hull import Hull, MassProperties, Station, centreplane_start, clip_station
 from seakeep.model.reader import Table
 from seakeep.model.source import Source, load_toml
@@ -44,6 +46,7 @@ def hull_from_source(source: Source) -> Hull:
     if draught > depth:
         raise p.error("draught", f"draught {draught:g} m is above the depth {depth:g} m")
     p.finish()
+    warnings = plausibility.check_particulars(p, lpp, beam, draught, depth)
 
     stations = _offsets(root.table("offsets"), lpp, beam, depth)
     stations += _contours(root.tables("contours"), lpp, beam, depth)
@@ -64,9 +67,10 @@ def hull_from_source(source: Source) -> Hull:
             raise where.error(
                 None, f"two stations at the same position x = {a.x + lpp / 2:g} m from AP"
             )
-    mass = _mass(root.table("mass") or Table(source, {}, ("mass",)), lpp, beam, draught)
+    mass_table = root.table("mass") or Table(source, {}, ("mass",))
+    mass = _mass(mass_table, lpp, beam, draught)
     root.finish()
-    return Hull(
+    hull = Hull(
         name=name,
         lpp=lpp,
         beam=beam,
@@ -76,6 +80,18 @@ def hull_from_source(source: Source) -> Hull:
         mass=mass,
         source=description,
     )
+    warnings += plausibility.check_hull(hull, source)
+    warnings += plausibility.check_mass(
+        mass_table,
+        hull,
+        kg=mass.kg,
+        lcg=mass.lcg,
+        mass=mass.mass,
+        radii={"kxx": mass.kxx, "kyy": mass.kyy, "kzz": mass.kzz},
+        rho=plausibility.RHO_MAX,
+        water="in the densest water accepted,",
+    )
+    return replace(hull, warnings=warnings)
 
 
 def _offsets(t: Table | None, lpp: float, beam: float, depth: float) -> list[tuple[Station, Table]]:
