@@ -236,6 +236,34 @@ def test_unusual_water_density_warns(cli, tmp_path):
     warned(result, "case.toml:3: environment.rho", "1240 kg/m³", "990 ... 1050")
 
 
+# -- speeds, frequencies, positions ------------------------------------------------------------
+def test_froude_numbers_beyond_strip_theory(cli, tmp_path):
+    rao = "[rao]\nomega = [0.5, 1.0]\nfroude = [0.2, 0.99]\n"
+    result = run(cli, tmp_path, "rao", case=rao)
+    warned(result, "case.toml:4: rao.froude[1]", "Fn = 0.99", "Fn = 0.4")
+    assert result.stderr.count("Fn = 0.99") == 1
+    result = run(cli, tmp_path, case="[rao]\nknots = [10.0, 70.0]\n")
+    refused(result, "case.toml:3: rao.knots[1]", "Fn = 1.15", "70 kn", "Fn <= 1")
+    result = run(cli, tmp_path, case="[spectrum]\nspeeds = [0.0, 35.0]\n")
+    refused(result, "case.toml:3: spectrum.speeds[1]", "Fn = 1.12")
+
+
+def test_wave_frequencies_of_gravity_waves(cli, tmp_path):
+    result = run(cli, tmp_path, case="[rao]\nomega = [0.5, 1e308]\n")
+    refused(result, "case.toml:3: rao.omega", "100 rad/s", "capillary")
+    grid = "[rao]\nwavelength_ratio = { start = 1e-6, stop = 2.0, num = 3 }\n"
+    refused(run(cli, tmp_path, case=grid), "case.toml:3: rao.wavelength_ratio", "785 rad/s")
+
+
+def test_positions_and_amplitudes_that_would_overflow(cli, tmp_path):
+    point = "[[points]]\nname = 'p'\nx = 50.0\ny = 0.0\nz = 1e308\n"
+    refused(run(cli, tmp_path, case=point), "case.toml:6: points[0].z", "-10 ... 210 m")
+    result = run(cli, tmp_path, case="[sections]\nroll_centre = 1e308\n")
+    refused(result, "case.toml:3: sections.roll_centre", "-10 ... 210 m")
+    result = run(cli, tmp_path, case="[wetness]\nwave_amplitude = 1e308\n")
+    refused(result, "case.toml:3: wetness.wave_amplitude", "at most 15 m")
+
+
 # -- every command prints the input warnings once, before it computes --------------------------
 EVERYTHING = """[environment]
 rho = 1240.0

@@ -14,7 +14,7 @@ from typing import TypedDict, cast
 
 import numpy as np
 
-from seakeep.model import onboard_settings, sea_settings
+from seakeep.model import onboard_settings, plausibility, sea_settings
 from seakeep.model.condition import (
     Environment,
     LoadingCondition,
@@ -187,6 +187,8 @@ def case_from_source(source: Source) -> Case:
             *hull.warnings,
             *env_warnings,
             *condition_warnings,
+            *(settings["rao"].warnings if "rao" in settings else ()),
+            *(settings["spectrum"].warnings if "spectrum" in settings else ()),
         ),
         **settings,
     )
@@ -230,6 +232,7 @@ def _points(tables: list[Table], hull: Hull, draught: float) -> tuple[Point, ...
         first[name] = i
         x = t.number("x", unit="m") - hull.lpp / 2
         y = t.number("y", unit="m")
+        plausibility.check_height(t, "z", t.number("z", unit="m"), hull)
         z = t.number("z", unit="m") - draught
         t.finish()
         xs = hull.station_x

@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from seakeep.model import plausibility
 from seakeep.model.criteria import US_NAVY_SOURCE, Criterion, us_navy_criteria
 from seakeep.model.hull import Hull
 from seakeep.model.reader import Table
@@ -58,6 +59,7 @@ class CheckSettings:
 
 def read_wetness(t: Table, hull: Hull, env: Environment) -> WetnessSettings:
     amplitude = t.number("wave_amplitude", 1.0, positive=True, unit="m")
+    plausibility.check_amplitude(t, "wave_amplitude", amplitude)
     stations = read_stations(t, "stations", hull)
     deck = t.string("deck_wetness_at", "centreplane", choices=DECK_POSITIONS)
     velocity = t.string("relative_velocity", "station", choices=VELOCITY_FORMS)
@@ -75,6 +77,7 @@ def read_wetness(t: Table, hull: Hull, env: Environment) -> WetnessSettings:
 def read_comfort(t: Table, hull: Hull, env: Environment) -> ComfortSettings:
     points = string_list(t, "points") if t.has("points") else None
     amplitude = t.number("wave_amplitude", 1.0, positive=True, unit="m")
+    plausibility.check_amplitude(t, "wave_amplitude", amplitude)
     hours = t.number("exposure_hours", 2.0, positive=True, high=24.0 * 30, unit="h")
     irregular = t.boolean("irregular", True)
     t.finish()

@@ -26,6 +26,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from seakeep.conventions import G_DEFAULT, KNOT
 from seakeep.model.hull import Hull, Station, clip_station
 from seakeep.model.reader import Table
 from seakeep.model.source import Path_, Source
@@ -466,3 +467,72 @@ def check_products(
                 f"{partner[key]} = {k:g} m): a product of inertia is at "
                 "most half the moment of inertia about the third axis (Cauchy-Schwarz)",
             )
+
+
+# -- speeds, frequencies, amplitudes, heights --------------------------------------------------
+FROUDE_WARN = 0.4  # strip theory's usual limit
+FROUDE_MAX = 1.0  # planing beyond
+OMEGA_MAX = 100.0  # rad/s: shorter waves (6 mm) are capillary ripples
+AMPLITUDE_MAX = 15.0  # m: regular-wave amplitude (a 30 m wave)
+
+
+def check_froude(
+    t: Table, key: str, fn: np.ndarray, speed: np.ndarray, lpp: float
+) -> tuple[str, ...]:
+    """Strip theory is for displacement ships: warn above Fn 0.4, refuse planing (Fn > 1)."""
+    sub = Table(t.source, {}, (*t.path, key))  # names the element: rao.froude[1]
+    planing = np.flatnonzero(fn > FROUDE_MAX)
+    if planing.size:
+        i = int(planing[0])
+        raise sub.error(
+            i,
+            f"Fn = {fn[i]:.3g} ({speed[i]:.4g} m/s, {speed[i] / KNOT:.4g} kn, Lpp = {lpp:g} m) "
+            f"is beyond displacement-ship strip theory: above Fn ≈ 1 a hull planes (its weight "
+            f"carried by dynamic lift, not buoyancy); accepted Fn <= {FROUDE_MAX:g}, strip "
+            f"theory's range Fn <= {FROUDE_WARN:g}",
+        )
+    fast = np.flatnonzero(fn > FROUDE_WARN).tolist()
+    if not fast:
+        return ()
+    i = fast[int(np.argmax(fn[fast]))]
+    return (
+        sub.warning(
+            i,
+            f"Fn = {fn[i]:.3g} ({speed[i]:.4g} m/s, {speed[i] / KNOT:.4g} kn) is above "
+            f"Fn = {FROUDE_WARN:g}, the usual limit of strip theory (Salvesen, Tuck & Faltinsen "
+            "1970): wave making, sinkage and trim are left out; take the results as indicative",
+        ),
+    )
+
+
+def check_omega(t: Table, key: str, omega: np.ndarray) -> None:
+    """Gravity waves: ω <= 100 rad/s (shorter waves are capillary ripples)."""
+    if not np.any(omega > OMEGA_MAX):
+        return
+    w = float(np.max(omega))
+    raise t.error(
+        key,
+        f"ω = {w:.4g} rad/s is a wave {2 * math.pi * G_DEFAULT / w / w:.2g} m long: above "
+        f"{OMEGA_MAX:g} rad/s (6 mm) waves are capillary ripples, governed by surface "
+        "tension, which gravity-wave theory leaves out",
+    )
+
+
+def check_amplitude(t: Table, key: str, amplitude: float) -> None:
+    if amplitude > AMPLITUDE_MAX:
+        raise t.error(
+            key,
+            f"{key} = {amplitude:g} m is more than half the height of the largest waves "
+            f"measured (about 30 m): accepted at most {AMPLITUDE_MAX:g} m",
+        )
+
+
+def check_height(t: Table, key: str, z: float, hull: Hull) -> None:
+    """A point on board or a roll axis lies within the ship's height: -D ... D + 2 Lpp."""
+    lo, hi = -hull.depth, hull.depth + 2 * hull.lpp
+    if not lo <= z <= hi:
+        raise t.error(
+            key,
+            f"{key} = {z:g} m above base lies outside {lo:g} ... {hi:g} m (from a depth below "
+            "the keel to twice Lpp above the deck: appendages below, the tallest masts above)",
+        )

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Literal, TypedDict, cast
 import numpy as np
 
 from seakeep.conventions import DOF_NAMES, MOTION_QUANTITIES, ROTATIONS
+from seakeep.model import plausibility
 from seakeep.model.hull import Hull
 from seakeep.model.reader import Table
 from seakeep.model.seas import (
@@ -51,6 +52,7 @@ class SpectrumSettings:
     speed: np.ndarray | None = None  # m/s; None: those of [rao], if any
     froude: np.ndarray | None = None
     heading: np.ndarray | None = None  # rad; None: those of [rao], if any
+    warnings: tuple[str, ...] = ()  # of the table's values (Froude numbers beyond 0.4)
 
 
 @dataclass(frozen=True)
@@ -226,9 +228,12 @@ def read_spectrum(t: Table, hull: Hull, env: Environment) -> SpectrumSettings:
     omega = t.grid("omega", None, positive=True, unit="rad/s")
     if omega is not None and (omega.size < 2 or np.any(np.diff(omega) <= 0)):
         raise t.error("omega", "the spectrum grid needs at least 2 strictly increasing frequencies")
+    if omega is not None:
+        plausibility.check_omega(t, "omega", omega)
     speed = froude = None
+    warnings: tuple[str, ...] = ()
     if any(t.has(k) for k in ("froude", "knots", "speeds")):
-        speed, froude = speeds_from(t, env.g, hull.lpp)
+        speed, froude, warnings = speeds_from(t, env.g, hull.lpp)
     heading = t.vector("headings", None, unit="deg")
     if heading is not None and np.any((heading < 0) | (heading > 360)):
         raise t.error("headings", "headings must lie in 0 ... 360 deg (180 = head seas)")
@@ -238,6 +243,7 @@ def read_spectrum(t: Table, hull: Hull, env: Environment) -> SpectrumSettings:
         speed=speed,
         froude=froude,
         heading=None if heading is None else np.radians(heading),
+        warnings=warnings,
     )
 
 

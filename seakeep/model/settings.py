@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from seakeep.conventions import KNOT
+from seakeep.model import plausibility
 from seakeep.model.hull import Hull
 from seakeep.model.reader import Table
 
@@ -46,6 +47,7 @@ class RaoSettings:
     end_terms: bool = False
     roll_damping: RollDamping = field(default_factory=RollDamping)
     grid_points: int = 64  # |ωe| grid of the section solves (log-uniform)
+    warnings: tuple[str, ...] = ()  # of the table's values (Froude numbers beyond 0.4)
 
 
 def read_sections(t: Table, hull: Hull, env: Environment) -> SectionSettings:
@@ -53,7 +55,11 @@ def read_sections(t: Table, hull: Hull, env: Environment) -> SectionSettings:
     segments = t.integer("segments", None, low=4, high=512)
     stations = read_stations(t, "stations", hull)
     omega = t.grid("omega", None, positive=True, unit="rad/s")
+    if omega is not None:
+        plausibility.check_omega(t, "omega", omega)
     roll_centre = t.number("roll_centre", None, unit="m")
+    if roll_centre is not None:
+        plausibility.check_height(t, "roll_centre", roll_centre, hull)
     t.finish()
     return SectionSettings(
         method=method, segments=segments, stations=stations, omega=omega, roll_centre=roll_centre
@@ -79,7 +85,7 @@ def read_stations(t: Table, key: str, hull: Hull) -> int | np.ndarray | None:
 def read_rao(t: Table, hull: Hull, env: Environment) -> RaoSettings:
     method = t.string("method", "strip", choices=("strip", "decoupled"))
     omega = _wave_frequencies(t, hull, env.g)
-    speed, froude = speeds_from(t, env.g, hull.lpp)
+    speed, froude, warnings = speeds_from(t, env.g, hull.lpp)
     heading = t.vector("headings", np.array([180.0]), unit="deg")
     if np.any((heading < 0) | (heading > 360)):
         raise t.error("headings", "headings must lie in 0 ... 360 deg (180 = head seas)")
@@ -98,6 +104,7 @@ def read_rao(t: Table, hull: Hull, env: Environment) -> RaoSettings:
         end_terms=end_terms,
         roll_damping=damping,
         grid_points=grid_points,
+        warnings=warnings,
     )
 
 
@@ -119,6 +126,7 @@ def _wave_frequencies(t: Table, hull: Hull, g: float) -> np.ndarray:
         omega = 2 * np.pi / values
     else:
         omega = values
+    plausibility.check_omega(t, key, omega)
     return np.sort(omega)
 
 
@@ -129,6 +137,7 @@ def _roll_damping(t: Table | None) -> RollDamping:
     linear = t.number("linear", 0.0, nonnegative=True, unit="N m s/rad")
     quadratic = t.number("quadratic", 0.0, nonnegative=True, unit="N m s^2/rad^2")
     amplitude = t.number("wave_amplitude", 1.0, positive=True, unit="m")
+    plausibility.check_amplitude(t, "wave_amplitude", amplitude)
     if fraction and (linear or quadratic):
         raise t.error(
             "fraction_critical",
@@ -143,13 +152,14 @@ def _roll_damping(t: Table | None) -> RollDamping:
     )
 
 
-def speeds_from(t: Table, g: float, lpp: float) -> tuple[np.ndarray, np.ndarray]:
-    """Speeds in m/s and their Froude numbers from one of ``froude``, ``knots``, ``speeds``."""
+def speeds_from(t: Table, g: float, lpp: float) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
+    """Speeds in m/s and their Froude numbers from one of ``froude``, ``knots``, ``speeds``;
+    with the warnings of Froude numbers beyond strip theory's range (above 1: an error)."""
     given = [k for k in ("froude", "knots", "speeds") if t.has(k)]
     if len(given) > 1:
         raise t.error(given[1], "give speeds once: one of froude, knots or speeds (m/s)")
     if not given:
-        return np.zeros(1), np.zeros(1)
+        return np.zeros(1), np.zeros(1), ()
     key = given[0]
     values = t.vector(
         key, nonnegative=True, unit={"froude": "", "knots": "kn", "speeds": "m/s"}[key]
@@ -157,8 +167,4 @@ def speeds_from(t: Table, g: float, lpp: float) -> tuple[np.ndarray, np.ndarray]
     scale = {"froude": math.sqrt(g * lpp), "knots": KNOT, "speeds": 1.0}[key]
     u = values * scale
     fn = u / math.sqrt(g * lpp)
-    if np.any(fn > 1.0):
-        raise t.error(
-            key, f"Froude number {fn.max():.2f} is beyond displacement-ship strip theory (Fn <= 1)"
-        )
-    return u, fn
+    return u, fn, plausibility.check_froude(t, key, fn, u, lpp)
