@@ -264,6 +264,47 @@ def test_positions_and_amplitudes_that_would_overflow(cli, tmp_path):
     refused(result, "case.toml:3: wetness.wave_amplitude", "at most 15 m")
 
 
+# -- sea states --------------------------------------------------------------------------------
+SEA = "[[sea_states]]\nname = 's'\nspectrum = 'jonswap'\n"  # lines 2-4; hs on 5, tp on 6
+
+
+def test_sea_steeper_than_breaking(cli, tmp_path):
+    result = run(cli, tmp_path, "spectrum", case=SEA + "hs = 30.0\ntp = 3.0\n")
+    refused(result, "case.toml:6: sea_states[0].tp", "Hs/λp = 2.14", "1/7", "λp = g Tp²/2π")
+
+
+def test_steep_or_high_seas_warn(cli, tmp_path):
+    result = run(cli, tmp_path, "spectrum", case=SEA + "hs = 7.0\ntp = 7.0\n")
+    warned(result, "case.toml:6: sea_states[0].tp", "Hs/λp = 0.0915", "DNV-RP-C205", "1/15")
+    result = run(cli, tmp_path, "spectrum", case=SEA + "hs = 25.0\ntp = 20.0\n")
+    warned(result, "case.toml:5: sea_states[0].hs", "Hs = 25 m", "19 m")
+    ittc = "[[sea_states]]\nname = 's'\nspectrum = 'ittc'\nhs = 6.0\ntz = 4.0\n"
+    warned(run(cli, tmp_path, case=ittc), "case.toml:6: sea_states[0].tz", "Tp = 5.631 s")
+
+
+def test_huge_sea_states_are_refused_not_overflowing(cli, tmp_path):
+    """hs = 1e308 raised OverflowError in seas.sea_states.nominal_variance (exit 1)."""
+    result = run(cli, tmp_path, "spectrum", case=SEA + "hs = 1e308\ntp = 10.0\n")
+    refused(result, "case.toml:5: sea_states[0].hs", "0.001 ... 30 m", "19 m")
+    result = run(cli, tmp_path, "spectrum", case=SEA + "hs = 3.0\ntp = 1e308\n")
+    refused(result, "case.toml:6: sea_states[0].tp", "0.1 ... 60 s")
+    wind = "[[sea_states]]\nname = 'w'\nspectrum = 'pierson_moskowitz_wind'\nwind_speed = 50.0\n"
+    result = run(cli, tmp_path, "spectrum", case=wind)
+    refused(result, "case.toml:5: sea_states[0].wind_speed", "Hs = 53.34 m", "50 m/s wind")
+    table = "[[sea_states]]\nname = 't'\nspectrum = 'tabulated'\nomega = [0.1, 0.5, 1.0]\n"
+    result = run(cli, tmp_path, "spectrum", case=table + "density = [0.0, 1e308, 0.0]\n")
+    refused(result, "case.toml:6: sea_states[0].density", "4 sqrt(m0)", "0.001 ... 30 m")
+
+
+def test_scatter_cells_with_a_probability(cli, tmp_path):
+    scatter = "[scatter]\nhs = [1.0, 7.0, 15.0]\ntp = [4.0, 7.0, 12.0]\nprobability = "
+    empty_corner = scatter + "[[1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [0.0, 0.0, 1.0]]\n"
+    warned(run(cli, tmp_path, case=empty_corner), "case.toml:5: scatter.probability[1][1]", "1/15")
+    steep = scatter + "[[1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [1.0, 0.0, 1.0]]\n"
+    result = run(cli, tmp_path, case=steep)
+    refused(result, "case.toml:5: scatter.probability[2][0]", "Hs = 15 m with Tp = 4 s", "1/7")
+
+
 # -- every command prints the input warnings once, before it computes --------------------------
 EVERYTHING = """[environment]
 rho = 1240.0

@@ -163,8 +163,8 @@ def case_from_source(source: Source) -> Case:
             if (table := root.table(stage)) is not None
         },
     )
-    sea_states = read_sea_states(root.tables("sea_states"), env)
-    scatter = read_scatter(root.table("scatter"), env)
+    sea_states, sea_warnings = read_sea_states(root.tables("sea_states"), env)
+    scatter, scatter_warnings = read_scatter(root.table("scatter"), env)
     criteria = read_criteria(root.tables("criteria"), points, env)
     root.finish()
     tables = frozenset(s for s in STAGES if s in settings or s == "hydrostatics")
@@ -189,6 +189,8 @@ def case_from_source(source: Source) -> Case:
             *condition_warnings,
             *(settings["rao"].warnings if "rao" in settings else ()),
             *(settings["spectrum"].warnings if "spectrum" in settings else ()),
+            *sea_warnings,
+            *scatter_warnings,
         ),
         **settings,
     )

@@ -536,3 +536,156 @@ def check_height(t: Table, key: str, z: float, hull: Hull) -> None:
             f"{key} = {z:g} m above base lies outside {lo:g} ... {hi:g} m (from a depth below "
             "the keel to twice Lpp above the deck: appendages below, the tallest masts above)",
         )
+
+
+# -- sea states --------------------------------------------------------------------------------
+HS_RANGE = (0.001, 30.0)  # m: error outside
+HS_WARN = 20.0  # m: above the largest measured (19 m)
+TP_RANGE = (0.1, 60.0)  # s: error outside
+TP_WARN = 25.0  # s: longer than the longest swell
+STEEPNESS_MAX = 1 / 7  # Hs / lambda_p above: error (Michell's limiting wave steepness)
+# Hs g / U^2 of the fully developed Pierson-Moskowitz sea, seed (6.25), alpha = 0.0081 and
+# beta = 0.74 as in seakeep.seas.waves (which the model floor cannot import)
+PM_HS_PER_U2_G = 2.0 * math.sqrt(0.0081 / 0.74)
+GAMMA_3_4 = math.gamma(0.75)
+
+
+def peak_period(period: str, value: float) -> float:
+    """Tp of the two-parameter (Bretschneider/ITTC) spectrum given by one period (waves.py)."""
+    if period == "t1":  # T1 = 2 pi / (Gamma(3/4) B^(1/4)), omega_p^4 = 4 B / 5
+        return GAMMA_3_4 * value / math.pow(0.8, 0.25)
+    if period == "tz":  # Tz = 2 pi (pi B)^(-1/4)
+        return 2 * math.pi * value / math.pow(0.8 * 16 * math.pi**3, 0.25)
+    return value
+
+
+def steepness_limit(tp: float) -> float:
+    """Design limit of Hs / lambda_p: 1/15 for Tp <= 8 s, 1/25 for Tp >= 15 s (DNV-RP-C205)."""
+    return float(np.interp(tp, [8.0, 15.0], [1 / 15, 1 / 25]))
+
+
+def check_hs(t: Table, key: str | int, hs: float, what: str = "") -> tuple[str, ...]:
+    lo, hi = HS_RANGE
+    shown = f"Hs = {hs:.4g} m{what}"
+    if not lo <= hs <= hi:
+        raise t.error(
+            key,
+            f"{shown} is outside {lo:g} ... {hi:g} m: the largest significant wave height "
+            "measured is 19 m (and single waves about 30 m); below 1 mm the waves are "
+            "capillary ripples",
+        )
+    if hs > HS_WARN:
+        return (
+            t.warning(
+                key,
+                f"{shown} is above {HS_WARN:g} m, more than the largest significant wave "
+                "height measured (19 m, North Atlantic)",
+            ),
+        )
+    return ()
+
+
+def check_tp(t: Table, key: str | int, tp: float, what: str = "") -> tuple[str, ...]:
+    lo, hi = TP_RANGE
+    shown = f"Tp = {tp:.4g} s{what}"
+    if not lo <= tp <= hi:
+        raise t.error(
+            key,
+            f"{shown} is outside {lo:g} ... {hi:g} s: waves of periods below 0.1 s (1.6 cm "
+            "long) are capillary ripples; above a minute, infragravity waves and tides, not a "
+            "sea",
+        )
+    if tp > TP_WARN:
+        return (t.warning(key, f"{shown} is longer than the longest ocean swell (about 25 s)"),)
+    return ()
+
+
+def steepness(hs: float, tp: float, g: float) -> float:
+    """Hs / lambda_p with the deep-water length of the peak period, lambda_p = g Tp² / 2 pi."""
+    return hs / (g * tp**2 / (2 * math.pi))
+
+
+def check_steepness(
+    t: Table, key: str | int | None, hs: float, tp: float, g: float, what: str
+) -> tuple[str, ...]:
+    """Hs/lambda_p: error above the breaking limit 1/7, warning above DNV's design limit."""
+    s = steepness(hs, tp, g)
+    shown = (
+        f"{what}Hs = {hs:.4g} m with Tp = {tp:.4g} s: steepness Hs/λp = {s:.3g} "
+        f"(1/{1 / s:.3g}; λp = g Tp²/2π = {g * tp**2 / (2 * math.pi):.4g} m)"
+    )
+    if s > STEEPNESS_MAX:
+        raise t.error(
+            key,
+            f"{shown}; waves break above H/λ = 0.142 ≈ 1/7 (Michell 1893), and the "
+            "significant waves of a sea cannot be steeper than its steepest waves: accepted "
+            "Hs/λp <= 1/7",
+        )
+    limit = steepness_limit(tp)
+    if s > limit:
+        return (
+            t.warning(
+                key,
+                f"{shown}, steeper than seas get: DNV-RP-C205 gives 1/{1 / limit:.3g} as the "
+                "limit of the steepness at this Tp (1/15 up to 8 s, 1/25 from 15 s)",
+            ),
+        )
+    return ()
+
+
+def check_sea_state(t: Table, hs: float, period: str, value: float, g: float) -> tuple[str, ...]:
+    """Hs, the period and the steepness of a parametric sea state given by (hs, a period)."""
+    tp = peak_period(period, value)
+    what = "" if period == "tp" else f" (from {period} = {value:g} s)"
+    warnings = check_hs(t, "hs", hs)
+    warnings += check_tp(t, period, tp, what)
+    return warnings + check_steepness(t, period, hs, tp, g, "")
+
+
+def check_wind_sea(t: Table, wind_speed: float, g: float) -> tuple[str, ...]:
+    """A fully developed Pierson-Moskowitz sea: its Hs follows from the wind speed."""
+    hs = PM_HS_PER_U2_G * wind_speed**2 / g
+    return check_hs(t, "wind_speed", hs, f" of a fully developed sea in a {wind_speed:g} m/s wind")
+
+
+def check_table_spectrum(
+    t: Table, omega: np.ndarray, density: np.ndarray, g: float
+) -> tuple[str, ...]:
+    """A tabulated spectrum: frequencies of gravity waves, Hs = 4 sqrt(m0) and its steepness."""
+    check_omega(t, "omega", omega)
+    with np.errstate(over="ignore"):
+        m0 = float(np.trapezoid(density, omega))
+    hs = 4 * math.sqrt(m0) if math.isfinite(m0) else math.inf
+    warnings = check_hs(t, "density", hs, " (4 sqrt(m0) of the table)")
+    peak = float(omega[int(np.argmax(density))])
+    if peak > 0:
+        warnings += check_steepness(t, "density", hs, 2 * math.pi / peak, g, "the table's ")
+    return warnings
+
+
+def check_scatter(
+    t: Table, hs: np.ndarray, tp: np.ndarray, probability: np.ndarray, g: float
+) -> tuple[str, ...]:
+    """Every cell with a probability: Hs, Tp and steepness (empty cells may be anything)."""
+    hs_t = Table(t.source, {}, (*t.path, "hs"))
+    tp_t = Table(t.source, {}, (*t.path, "tp"))
+    warnings: list[str] = []
+    rows, cols = np.nonzero(probability > 0)
+    for i in sorted(set(rows.tolist())):
+        warnings += check_hs(hs_t, i, float(hs[i]))
+    for j in sorted(set(cols.tolist())):
+        warnings += check_tp(tp_t, j, float(tp[j]))
+    steep: list[tuple[float, int, int]] = []
+    for i, j in zip(rows.tolist(), cols.tolist(), strict=True):
+        cell = Table(t.source, {}, (*t.path, "probability", i))
+        s = steepness(float(hs[i]), float(tp[j]), g)
+        if s > STEEPNESS_MAX:
+            check_steepness(cell, j, float(hs[i]), float(tp[j]), g, "the cell ")
+        if s > steepness_limit(float(tp[j])):
+            steep.append((s, i, j))
+    if steep:
+        _, i, j = max(steep)
+        cell = Table(t.source, {}, (*t.path, "probability", i))
+        what = "the cell " if len(steep) == 1 else f"the steepest of {len(steep)} steep cells, "
+        warnings += check_steepness(cell, j, float(hs[i]), float(tp[j]), g, what)
+    return tuple(warnings)

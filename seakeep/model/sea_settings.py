@@ -80,9 +80,13 @@ class _SpectrumParameters(TypedDict, total=False):
 
 
 # --------------------------------------------------------------------------- sea states
-def read_sea_states(tables: list[Table], env: Environment) -> tuple[SeaState, ...]:
-    """[[sea_states]] -> sea states (waves.SeaState with optional spreading)."""
+def read_sea_states(
+    tables: list[Table], env: Environment
+) -> tuple[tuple[SeaState, ...], tuple[str, ...]]:
+    """[[sea_states]] -> sea states (waves.SeaState with optional spreading), and the
+    warnings of their values (seas steeper than design practice, Hs above 20 m)."""
     seas: list[SeaState] = []
+    warnings: tuple[str, ...] = ()
     first: dict[str, int] = {}
     for i, t in enumerate(tables):
         sea = _sea_state(t, env)
@@ -93,7 +97,18 @@ def read_sea_states(tables: list[Table], env: Environment) -> tuple[SeaState, ..
             )
         first[sea.name] = i
         seas.append(sea)
-    return tuple(seas)
+        warnings += _sea_state_warnings(t, sea, env.g)
+    return tuple(seas), warnings
+
+
+def _sea_state_warnings(t: Table, sea: SeaState, g: float) -> tuple[str, ...]:
+    """The plausibility of a sea state's parameters (impossible ones raise)."""
+    if sea.kind == "pierson_moskowitz_wind" and sea.wind_speed is not None:
+        return plausibility.check_wind_sea(t, sea.wind_speed, g)
+    if sea.kind == "tabulated" and sea.omega_table is not None and sea.s_table is not None:
+        return plausibility.check_table_spectrum(t, sea.omega_table, sea.s_table, g)
+    period = next(k for k in ("tp", "t1", "tz") if getattr(sea, k) is not None)
+    return plausibility.check_sea_state(t, float(sea.hs or 0.0), period, getattr(sea, period), g)
 
 
 def _sea_state(t: Table, env: Environment) -> SeaState:
@@ -191,10 +206,13 @@ def _spreading(t: Table) -> tuple[SpreadingKind | None, float | None]:
 
 
 # --------------------------------------------------------------------------- scatter
-def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None:
-    """[scatter]: Hs x Tp cells (rows hs, columns tp) with their probabilities."""
+def read_scatter(
+    table: Table | None, env: Environment
+) -> tuple[ScatterDiagram | None, tuple[str, ...]]:
+    """[scatter]: Hs x Tp cells (rows hs, columns tp) with their probabilities, and the
+    warnings of the cells that have a probability (steep seas, Hs above 20 m)."""
     if table is None:
-        return None
+        return None, ()
     hs = table.vector("hs", positive=True, increasing=True, unit="m")
     tp = table.vector("tp", positive=True, increasing=True, unit="s")
     probability = table.matrix("probability", hs.size, tp.size, low=0.0)
@@ -209,8 +227,9 @@ def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None
     table.finish()
     if not np.any(probability > 0.0):
         raise table.error("probability", "every probability is zero")
+    warnings = plausibility.check_scatter(table, hs, tp, probability, env.g)
     try:
-        return ScatterDiagram(
+        scatter = ScatterDiagram(
             hs=hs,
             tp=tp,
             probability=probability,
@@ -221,6 +240,7 @@ def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None
         )
     except ValueError as exc:
         raise table.error(None, str(exc)) from None
+    return scatter, warnings
 
 
 # --------------------------------------------------------------------------- stage tables
