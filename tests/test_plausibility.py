@@ -8,8 +8,10 @@ reasons: seakeep/model/plausibility.py and docs/input-checks.md.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from seakeep.model.case import load_input
@@ -303,6 +305,19 @@ def test_scatter_cells_with_a_probability(cli, tmp_path):
     steep = scatter + "[[1.0, 1.0, 1.0], [0.0, 1.0, 1.0], [1.0, 0.0, 1.0]]\n"
     result = run(cli, tmp_path, case=steep)
     refused(result, "case.toml:5: scatter.probability[2][0]", "Hs = 15 m with Tp = 4 s", "1/7")
+
+
+# -- stability ---------------------------------------------------------------------------------
+def test_negative_gmt_warns_loudly_for_raos(cli, tmp_path):
+    """Upright unstable: sway, roll and yaw RAOs mean nothing; heave and pitch stay (so a
+    warning, not an error: the shipped Wigley cases have a negative GMt in head seas)."""
+    rao = "[condition]\nkg = 9.9\n[rao]\nomega = [0.5, 1.0]\nheadings = [90.0]\n"
+    result = run(cli, tmp_path, "rao", case=rao)
+    assert result.exit_code == 0, result.stderr
+    assert re.search(r"WARNING: .*GMt = -0\.7333 m is negative", result.stderr)
+    assert "sway, roll and yaw RAOs" in result.stderr and "heave and pitch" in result.stderr
+    with __import__("h5py").File(tmp_path / "out.h5") as f:
+        assert np.isfinite(f["rao/rao"][()]).all()
 
 
 # -- every command prints the input warnings once, before it computes --------------------------

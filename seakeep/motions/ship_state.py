@@ -97,7 +97,10 @@ def condition_record(
     warnings: tuple[str, ...] = ()
     if h.gmt < min_gmt:
         what = (
-            "negative: statically unstable in roll"
+            "negative: the ship is statically unstable upright (it would heel to an angle "
+            "of loll), so the sway, roll and yaw RAOs, computed about the upright, describe "
+            "no steady motion; heave and pitch (uncoupled from them on a port/starboard "
+            "symmetric hull) are not affected"
             if h.gmt < 0
             else f"below {min_gmt:g} m ([hydrostatics] min_gmt)"
         )
