@@ -19,6 +19,7 @@ from seakeep.cli.app import (
     parse_range,
     per_condition,
     prepare_output,
+    print_input_warnings,
     print_notes,
     print_warnings,
     progress_bar,
@@ -52,6 +53,7 @@ def hydrostatics(
     if draught is not None:
         grid = parse_range(repr(draught), "--draught")
     case = load_input(file)
+    print_input_warnings(case)
     target = prepare_output(output, file, case)
     if grid is not None:
         within_budget(case, hydrostatics_cost(case, grid, "--draughts"))
@@ -98,6 +100,7 @@ def sections(
     from seakeep.stages.ship import run_sections
 
     case = load_input(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
     settings = case.sections
@@ -165,6 +168,7 @@ def rao(
     from seakeep.stages.ship import run_rao
 
     case = load_case(file)
+    print_input_warnings(case)
 
     target = prepare_output(output, file, case)
     within_budget(case, rao_cost(case))

@@ -14,7 +14,7 @@ from typing import TypedDict, cast
 
 import numpy as np
 
-from seakeep.model import onboard_settings, sea_settings
+from seakeep.model import onboard_settings, plausibility, sea_settings
 from seakeep.model.condition import (
     Environment,
     LoadingCondition,
@@ -79,7 +79,9 @@ class Case:
     Each stage's settings are there whether or not the file has the stage's table (then with
     their defaults); ``tables`` names the stage tables the file gives, which decides what
     `seakeep run` runs. ``rao`` is None when the file has no [rao] table (it has no defaults:
-    the wave frequencies, speeds and headings are the user's choice).
+    the wave frequencies, speeds and headings are the user's choice). ``warnings`` are the
+    readers' warnings of unusual but possible values (seakeep.model.plausibility), which the
+    CLI prints once, right after loading; impossible values are InputErrors.
     """
 
     path: Path
@@ -102,6 +104,7 @@ class Case:
     criteria: tuple[Criterion, ...] = ()
     title: str = ""
     tables: frozenset[str] = frozenset()
+    warnings: tuple[str, ...] = ()  # unusual (not impossible) input, each `file:line: key: ...`
 
     @property
     def sources(self) -> tuple[Source, ...]:
@@ -147,8 +150,10 @@ def case_from_source(source: Source) -> Case:
     hull_source = load_toml(hull_path)
     hull = hull_from_source(hull_source)
     title = root.string("title", hull.name)
-    env = read_environment(root.table("environment"))
-    conditions = read_conditions(root.table("condition"), root.tables("conditions"), hull, root)
+    env, env_warnings = read_environment(root.table("environment"))
+    conditions, condition_warnings = read_conditions(
+        root.table("condition"), root.tables("conditions"), hull, root, env
+    )
     for c in conditions:
         check_sections(hull, hull_source, c.draught)
     hydro = _hydrostatics(root.table("hydrostatics"), hull)
@@ -162,8 +167,8 @@ def case_from_source(source: Source) -> Case:
             if (table := root.table(stage)) is not None
         },
     )
-    sea_states = read_sea_states(root.tables("sea_states"), env)
-    scatter = read_scatter(root.table("scatter"), env)
+    sea_states, sea_warnings = read_sea_states(root.tables("sea_states"), env)
+    scatter, scatter_warnings = read_scatter(root.table("scatter"), env)
     criteria = read_criteria(root.tables("criteria"), points, env)
     root.finish()
     tables = frozenset(s for s in STAGES if s in settings or s == "hydrostatics")
@@ -182,6 +187,15 @@ def case_from_source(source: Source) -> Case:
         scatter=scatter,
         criteria=criteria,
         tables=tables,
+        warnings=(
+            *hull.warnings,
+            *env_warnings,
+            *condition_warnings,
+            *(settings["rao"].warnings if "rao" in settings else ()),
+            *(settings["spectrum"].warnings if "spectrum" in settings else ()),
+            *sea_warnings,
+            *scatter_warnings,
+        ),
         **settings,
     )
 
@@ -224,6 +238,7 @@ def _points(tables: list[Table], hull: Hull, draught: float) -> tuple[Point, ...
         first[name] = i
         x = t.number("x", unit="m") - hull.lpp / 2
         y = t.number("y", unit="m")
+        plausibility.check_height(t, "z", t.number("z", unit="m"), hull)
         z = t.number("z", unit="m") - draught
         t.finish()
         xs = hull.station_x
@@ -251,6 +266,7 @@ def case_for_hull(source: Source) -> Case:
         conditions=(design_condition(hull),),
         title=hull.name,
         tables=frozenset({"hydrostatics"}),
+        warnings=hull.warnings,
     )
 
 

@@ -14,6 +14,7 @@ from typing import TYPE_CHECKING, Literal, TypedDict, cast
 import numpy as np
 
 from seakeep.conventions import DOF_NAMES, MOTION_QUANTITIES, ROTATIONS
+from seakeep.model import plausibility
 from seakeep.model.hull import Hull
 from seakeep.model.reader import Table
 from seakeep.model.seas import (
@@ -51,6 +52,7 @@ class SpectrumSettings:
     speed: np.ndarray | None = None  # m/s; None: those of [rao], if any
     froude: np.ndarray | None = None
     heading: np.ndarray | None = None  # rad; None: those of [rao], if any
+    warnings: tuple[str, ...] = ()  # of the table's values (Froude numbers beyond 0.4)
 
 
 @dataclass(frozen=True)
@@ -78,9 +80,13 @@ class _SpectrumParameters(TypedDict, total=False):
 
 
 # --------------------------------------------------------------------------- sea states
-def read_sea_states(tables: list[Table], env: Environment) -> tuple[SeaState, ...]:
-    """[[sea_states]] -> sea states (waves.SeaState with optional spreading)."""
+def read_sea_states(
+    tables: list[Table], env: Environment
+) -> tuple[tuple[SeaState, ...], tuple[str, ...]]:
+    """[[sea_states]] -> sea states (waves.SeaState with optional spreading), and the
+    warnings of their values (seas steeper than design practice, Hs above 20 m)."""
     seas: list[SeaState] = []
+    warnings: tuple[str, ...] = ()
     first: dict[str, int] = {}
     for i, t in enumerate(tables):
         sea = _sea_state(t, env)
@@ -91,7 +97,18 @@ def read_sea_states(tables: list[Table], env: Environment) -> tuple[SeaState, ..
             )
         first[sea.name] = i
         seas.append(sea)
-    return tuple(seas)
+        warnings += _sea_state_warnings(t, sea, env.g)
+    return tuple(seas), warnings
+
+
+def _sea_state_warnings(t: Table, sea: SeaState, g: float) -> tuple[str, ...]:
+    """The plausibility of a sea state's parameters (impossible ones raise)."""
+    if sea.kind == "pierson_moskowitz_wind" and sea.wind_speed is not None:
+        return plausibility.check_wind_sea(t, sea.wind_speed, g)
+    if sea.kind == "tabulated" and sea.omega_table is not None and sea.s_table is not None:
+        return plausibility.check_table_spectrum(t, sea.omega_table, sea.s_table, g)
+    period = next(k for k in ("tp", "t1", "tz") if getattr(sea, k) is not None)
+    return plausibility.check_sea_state(t, float(sea.hs or 0.0), period, getattr(sea, period), g)
 
 
 def _sea_state(t: Table, env: Environment) -> SeaState:
@@ -189,10 +206,13 @@ def _spreading(t: Table) -> tuple[SpreadingKind | None, float | None]:
 
 
 # --------------------------------------------------------------------------- scatter
-def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None:
-    """[scatter]: Hs x Tp cells (rows hs, columns tp) with their probabilities."""
+def read_scatter(
+    table: Table | None, env: Environment
+) -> tuple[ScatterDiagram | None, tuple[str, ...]]:
+    """[scatter]: Hs x Tp cells (rows hs, columns tp) with their probabilities, and the
+    warnings of the cells that have a probability (steep seas, Hs above 20 m)."""
     if table is None:
-        return None
+        return None, ()
     hs = table.vector("hs", positive=True, increasing=True, unit="m")
     tp = table.vector("tp", positive=True, increasing=True, unit="s")
     probability = table.matrix("probability", hs.size, tp.size, low=0.0)
@@ -207,8 +227,9 @@ def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None
     table.finish()
     if not np.any(probability > 0.0):
         raise table.error("probability", "every probability is zero")
+    warnings = plausibility.check_scatter(table, hs, tp, probability, env.g)
     try:
-        return ScatterDiagram(
+        scatter = ScatterDiagram(
             hs=hs,
             tp=tp,
             probability=probability,
@@ -219,6 +240,7 @@ def read_scatter(table: Table | None, env: Environment) -> ScatterDiagram | None
         )
     except ValueError as exc:
         raise table.error(None, str(exc)) from None
+    return scatter, warnings
 
 
 # --------------------------------------------------------------------------- stage tables
@@ -226,9 +248,12 @@ def read_spectrum(t: Table, hull: Hull, env: Environment) -> SpectrumSettings:
     omega = t.grid("omega", None, positive=True, unit="rad/s")
     if omega is not None and (omega.size < 2 or np.any(np.diff(omega) <= 0)):
         raise t.error("omega", "the spectrum grid needs at least 2 strictly increasing frequencies")
+    if omega is not None:
+        plausibility.check_omega(t, "omega", omega)
     speed = froude = None
+    warnings: tuple[str, ...] = ()
     if any(t.has(k) for k in ("froude", "knots", "speeds")):
-        speed, froude = speeds_from(t, env.g, hull.lpp)
+        speed, froude, warnings = speeds_from(t, env.g, hull.lpp)
     heading = t.vector("headings", None, unit="deg")
     if heading is not None and np.any((heading < 0) | (heading > 360)):
         raise t.error("headings", "headings must lie in 0 ... 360 deg (180 = head seas)")
@@ -238,6 +263,7 @@ def read_spectrum(t: Table, hull: Hull, env: Environment) -> SpectrumSettings:
         speed=speed,
         froude=froude,
         heading=None if heading is None else np.radians(heading),
+        warnings=warnings,
     )
 
 

@@ -174,6 +174,10 @@ class Source:
             message, file=self.path, key=format_path(path) or None, line=self.line_of(path)
         )
 
+    def warning(self, path: Path_, message: str) -> str:
+        """A warning's text about ``path``, located as an error is: ``file:line: key: ...``."""
+        return str(self.error(path, message))
+
 
 MAX_BYTES = 16 << 20  # an input file above 16 MiB is not a hull or a case (the S-175 is 20 kB)
 MAX_NESTING = 32  # brackets and braces inside one another; tomllib recurses on each
