@@ -26,6 +26,7 @@ from seakeep.errors import InputError, SeakeepError
 from seakeep.report.text import literal
 
 if TYPE_CHECKING:
+    from seakeep.io.hdf5 import Group
     from seakeep.model.case import Case
     from seakeep.stages.budget import Estimate
 
@@ -343,6 +344,7 @@ def write_output(path: Path, case: Case, runs: Sequence[Sequence[object]]) -> No
         raise RuntimeError(f"a results group twice in {names_of_groups}")
     names = [c.name for c in case.conditions][: len(per)]
     groups = [stack_conditions([p[k] for p in per], names) for k in range(len(per[0]))]
+    check_finite(groups)
     env = case.environment
     written = write_results(
         path,
@@ -351,6 +353,47 @@ def write_output(path: Path, case: Case, runs: Sequence[Sequence[object]]) -> No
         attrs={"rho": env.rho, "g": env.g, "water_depth": env.water_depth},
     )
     err.print(f"wrote {written}")
+
+
+ALL_FINITE = ("hydrostatics", "condition")  # groups with no "absent" values (NaN) at all
+FINITE_WHERE_VALID = ("sections", "strip", "rao")  # ``valid`` flags what was computed
+
+
+def check_finite(groups: Iterable[Group]) -> None:
+    """A result that turned non-finite where it should not is a numerical failure (exit 1),
+    never a file of silent NaN: no infinity anywhere; no NaN in the hydrostatics; in the
+    sections, strips and RAOs, some finite value where ``valid`` holds (elsewhere NaN marks
+    what is absent: a component not computed, a zone edge that does not exist)."""
+    from seakeep.errors import ComputationError
+
+    for group in groups:
+        valid = group.variables.get("valid")
+        for name, var in group.variables.items():
+            data = np.asarray(var.data)
+            if data.dtype.kind not in "fc" or data.size == 0:
+                continue
+            finite = np.isfinite(data)
+            if np.isinf(data).any():
+                bad = int(np.isinf(data).sum())
+            elif group.name in ALL_FINITE:
+                bad = int((~finite).sum())
+            elif (
+                group.name in FINITE_WHERE_VALID
+                and valid is not None
+                and var.dims[: len(valid.dims)] == valid.dims
+                and name != "valid"
+            ):
+                # NaN marks components a method leaves out (the decoupled method's dofs off
+                # its heading); a result with no finite value where valid is a failure.
+                missing = ~finite[np.asarray(valid.data, dtype=bool)]
+                bad = int(missing.sum()) if missing.size and missing.all() else 0
+            else:
+                continue
+            if bad:
+                raise ComputationError(
+                    f"the {group.name} stage gave {bad} non-finite values of {name} "
+                    f"(of {data.size}) where they should be finite"
+                )
 
 
 def per_condition(
