@@ -194,12 +194,13 @@ def read_text(path: Path) -> str:
         raise InputError("is a folder, not a TOML file", file=path) from None
     except OSError as exc:
         raise InputError(f"cannot read file ({exc.strerror or exc})", file=path) from None
-    with os.fdopen(fd, "rb") as f:
-        info = os.fstat(f.fileno())
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
         if stat.S_ISDIR(info.st_mode):
             raise InputError("is a folder, not a TOML file", file=path)
-        if not stat.S_ISREG(info.st_mode):
-            raise InputError("is not a regular file (a FIFO, socket or device)", file=path)
+        raise InputError("is not a regular file (a FIFO, socket or device)", file=path)
+    with os.fdopen(fd, "rb") as f:
         if info.st_size > MAX_BYTES:
             raise InputError(
                 f"is {info.st_size / 2**20:.0f} MiB; an input file may hold at most "
