@@ -309,6 +309,9 @@ def _same_file(a: Path, b: Path) -> bool:
         return False
 
 
+MAX_VALUES = 100_000  # values of one range option, as of a range table in a case file
+
+
 def parse_range(text: str, option: str) -> np.ndarray:
     """``2:10:0.5`` -> 2, 2.5, ... 10 (stop included); or a comma list ``2,3,5``."""
     try:
@@ -316,7 +319,12 @@ def parse_range(text: str, option: str) -> np.ndarray:
             start, stop, step = (float(p) for p in text.split(":"))
             if not np.isfinite([start, stop, step]).all() or step <= 0 or stop < start:
                 raise ValueError
-            return start + step * np.arange(int(np.floor((stop - start) / step + 1e-9)) + 1)
+            count = int(np.floor((stop - start) / step + 1e-9)) + 1
+            if count > MAX_VALUES:
+                raise InputError(
+                    f"'{text}' gives {count:.3g} values; at most {MAX_VALUES}", key=option
+                )
+            return start + step * np.arange(count)
         values = np.array([float(p) for p in text.split(",")])
         if not np.isfinite(values).all():
             raise ValueError

@@ -27,6 +27,7 @@ from seakeep.cli.app import (
     write_output,
 )
 from seakeep.errors import InputError
+from seakeep.model.plausibility import OMEGA_MAX
 
 if TYPE_CHECKING:
     from seakeep.model.case import Case
@@ -111,8 +112,12 @@ def sections(
     if stations is not None:
         settings = replace(settings, stations=_stations_option(stations, case.hull))
     grid = parse_range(omega, "--omega") if omega is not None else None
-    if grid is not None and np.any(grid <= 0):
-        raise InputError("frequencies must be positive", key="--omega")
+    if grid is not None and (np.any(grid <= 0) or np.any(grid > OMEGA_MAX)):
+        raise InputError(
+            f"frequencies must lie in (0, {OMEGA_MAX:g}] rad/s (shorter waves are capillary "
+            "ripples)",
+            key="--omega",
+        )
     within_budget(
         case,
         sections_cost(
@@ -149,6 +154,8 @@ def _stations_option(text: str, hull: "Hull") -> int | np.ndarray:
             raise InputError("a station count must lie in 3 ... 401", key="--stations")
         return count
     xs = parse_range(text, "--stations")
+    if np.any(np.diff(xs) <= 0):
+        raise InputError("stations must increase strictly", key="--stations")
     lo, hi = hull.station_x[[0, -1]] + hull.lpp / 2
     if np.any((xs < lo - 1e-9) | (xs > hi + 1e-9)):
         raise InputError(
