@@ -141,12 +141,15 @@ def case_from_source(source: Source) -> Case:
     root = Table(source, source.data)
     hull_key = root.string("hull")
     hull_path = source.path.parent / hull_key
-    if hull_path.is_dir():
-        raise root.error("hull", f"'{hull_key}' is a folder, not a hull file")
-    if not hull_path.exists():
-        raise root.error("hull", f"hull file '{hull_key}' not found (looked for {hull_path})")
-    if hull_path.resolve() == source.path.resolve():
-        raise root.error("hull", f"'{hull_key}' is this case file itself: name the hull file")
+    try:
+        if hull_path.is_dir():
+            raise root.error("hull", f"'{hull_key}' is a folder, not a hull file")
+        if not hull_path.exists():
+            raise root.error("hull", f"hull file '{hull_key}' not found (looked for {hull_path})")
+        if hull_path.resolve() == source.path.resolve():
+            raise root.error("hull", f"'{hull_key}' is this case file itself: name the hull file")
+    except OSError as exc:  # a name too long, a loop of links
+        raise root.error("hull", f"cannot use '{hull_key}' ({exc.strerror or exc})") from None
     hull_source = load_toml(hull_path)
     hull = hull_from_source(hull_source)
     title = root.string("title", hull.name)

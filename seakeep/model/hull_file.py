@@ -27,6 +27,7 @@ from seakeep.model.reader import Table
 from seakeep.model.source import Source, load_toml
 
 POINTS_PER_WATERLINE = 8  # polyline points per waterline interval of an offsets table
+WATERLINES_ABOVE_DEPTH = 3.0  # waterlines may reach a sheered bow's deck, not the sky
 
 
 def load_hull(path: str | Path) -> Hull:
@@ -99,6 +100,20 @@ def _offsets(t: Table | None, lpp: float, beam: float, depth: float) -> list[tup
         return []
     xs = t.vector("stations", min_len=2, increasing=True, unit="m")
     wls = t.vector("waterlines", min_len=2, increasing=True, nonnegative=True, unit="m")
+    if wls[-1] > WATERLINES_ABOVE_DEPTH * depth:
+        raise t.error(
+            "waterlines",
+            f"the highest waterline, {wls[-1]:g} m, is more than {WATERLINES_ABOVE_DEPTH:g} "
+            f"times the depth ({depth:g} m) above the base line",
+        )
+    close = np.nonzero(np.diff(wls) < 1e-6 * depth)[0]
+    if close.size:
+        i = int(close[0]) + 1
+        raise t.source.error(
+            (*t.path, "waterlines", i),
+            f"waterline {wls[i]:g} m is within a millionth of the depth of the one below "
+            f"({wls[i - 1]:g} m): the offsets cannot be interpolated",
+        )
     hb = t.matrix("half_breadths", len(xs), len(wls), low=0.0, high=beam / 2 * (1 + 1e-9), unit="m")
     deck = t.vector("deck", np.full(len(xs), depth), positive=True, unit="m")
     if len(deck) != len(xs):

@@ -116,6 +116,7 @@ def main() -> None:
     rows: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
     examples: dict[str, list[dict]] = collections.defaultdict(list)
     slowest = (0.0, "")
+    exit1: collections.Counter = collections.Counter()
     t0 = time.monotonic()
     with tempfile.TemporaryDirectory() as folder:
         for n, o in enumerate(
@@ -124,6 +125,19 @@ def main() -> None:
             tally(o, rows[o.job.kind])
             if o.seconds > slowest[0]:
                 slowest = (o.seconds, " ".join(o.job.argv)[:120])
+            if o.code == 1:
+                exit1[o.message[:160]] += 1
+                if exit1[o.message[:160]] == 1 and len(examples["exit 1"]) < 40:
+                    examples["exit 1"].append(
+                        {
+                            "argv": o.job.argv,
+                            "stderr": o.stderr[-1000:],
+                            "files": {
+                                k: v if isinstance(v, str) and len(v) < 20000 else "<big>"
+                                for k, v in o.job.files.items()
+                            },
+                        }
+                    )
             for p in o.problems:
                 if len(examples[p]) < 5:
                     examples[p].append(
@@ -149,6 +163,10 @@ def main() -> None:
         f"\n{sum(r['runs'] for r in rows.values())} runs in {time.monotonic() - t0:.0f} s "
         f"({args.workers} workers); slowest run {slowest[0]:.1f} s: {slowest[1]}"
     )
+    if exit1:
+        print("\nexit 1 (numerical failures), by message:")
+        for message, n in exit1.most_common(30):
+            print(f"  {n:5d}  {message}")
     if args.examples:
         args.examples.write_text(json.dumps(examples, indent=1, ensure_ascii=True))
 
