@@ -1,16 +1,16 @@
 """The one HDF5 writer and reader of seakeep results.
 
-Files are written to a temporary name beside the target and renamed when complete, so an
-interrupted run never leaves a half-written file. Each group holds its coordinates as HDF5
-dimension scales attached to every variable, so ``xarray.open_dataset(path, group=...,
-engine="h5netcdf")`` reads named dimensions. Complex data is stored natively (h5py compound
-r/i). Root attributes carry the version, conventions and the input files' text and SHA-256.
+The writer builds the file in memory and seakeep.io.atomic puts it in place (a temporary file
+renamed when complete), so neither an interrupted run nor a full disk leaves a half-written
+file. Each group holds its coordinates as HDF5 dimension scales attached to every variable, so
+``xarray.open_dataset(path, group=..., engine="h5netcdf")`` reads named dimensions. Complex
+data is stored natively (h5py compound r/i). Root attributes carry the version, conventions and
+the input files' text and SHA-256.
 """
 
 from __future__ import annotations
 
-import os
-import tempfile
+import io
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +20,7 @@ import numpy as np
 
 from seakeep import __version__
 from seakeep.conventions import PHASE_REFERENCE, TIME_CONVENTION
+from seakeep.io.atomic import check_target, write_atomic
 from seakeep.model.source import Source
 
 
@@ -51,27 +52,32 @@ def write_results(
     sources: Iterable[Source] = (),
     attrs: Mapping[str, object] | None = None,
 ) -> Path:
-    """Write ``groups`` atomically to ``path``; returns the path."""
+    """Write ``groups`` atomically to ``path``; returns the path.
+
+    The file is built in memory and written by seakeep.io.atomic: HDF5 never writes to disk,
+    so a full disk is a clean WriteError (HDF5 crashes closing a file whose writes failed).
+    """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        with h5py.File(tmp, "w") as f:
-            _root_attrs(f, sources, attrs or {})
-            for group in groups:
-                _write_group(f, group)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; give the usual mode
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    check_target(path)  # before the work of building the file
+    write_atomic(path, file_image(groups, sources=sources, attrs=attrs))
     return path
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+def file_image(
+    groups: Iterable[Group],
+    *,
+    sources: Iterable[Source] = (),
+    attrs: Mapping[str, object] | None = None,
+) -> bytes:
+    """The bytes of the results file of ``groups`` (an HDF5 file built in memory)."""
+    # h5py's file-object driver: HDF5 touches no file (the core driver would still open
+    # and read a file of the name given), and the bytes are those of the closed file.
+    buffer = io.BytesIO()
+    with h5py.File(buffer, "w") as f:
+        _root_attrs(f, sources, attrs or {})
+        for group in groups:
+            _write_group(f, group)
+    return buffer.getvalue()
 
 
 def _root_attrs(f: h5py.File, sources: Iterable[Source], attrs: Mapping[str, object]) -> None:

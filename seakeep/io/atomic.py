@@ -1,0 +1,241 @@
+"""Replace a file atomically: whole or not at all, under full disks, signals and killed runs.
+
+The bytes go to a temporary file beside the target, ``.<name>.<pid>.<token>.tmp``, which is
+fsync'ed, renamed over the target, and the folder fsync'ed (best effort). Only plain
+``os.write`` touches the disk, so a full disk (ENOSPC) or a file size limit (EFBIG) is an
+ordinary OSError, raised as :class:`WriteError` with the previous file left as it was.
+
+While the temporary file exists, SIGINT, SIGTERM and SIGHUP raise an exception so that it is
+removed; the signal then takes the effect it would have had (SIGTERM and SIGHUP end the
+process by that signal, SIGINT raises KeyboardInterrupt). SIGKILL cannot be caught: the pid in
+the name lets a later write of the same target remove the temporary files of dead writers.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import secrets
+import signal
+import stat
+import threading
+from collections.abc import Callable
+from contextlib import suppress
+from pathlib import Path
+from types import FrameType
+
+from seakeep.errors import InputError, SeakeepError
+
+_CAUGHT = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)
+_Handler = Callable[[int, FrameType | None], object] | int | signal.Handlers | None
+
+
+class WriteError(SeakeepError):
+    """The results file could not be written (disk full, file too large, I/O error): exit 1."""
+
+    exit_code = 1
+
+
+def check_target(path: Path) -> None:
+    """Refuse a target that must not be replaced by a new regular file.
+
+    A symbolic link would be replaced by a file (the file it points to left as it was); a
+    read-only file would silently lose its protection; folders, devices and FIFOs are no
+    results files.
+    """
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        return
+    except OSError as exc:
+        raise InputError(f"cannot use it as the results file ({exc.strerror})", file=path) from None
+    if stat.S_ISLNK(st.st_mode):
+        raise InputError("is a symbolic link: give the real path of the results file", file=path)
+    if stat.S_ISDIR(st.st_mode):
+        raise InputError("is a folder: give a file name for the results", file=path)
+    if not stat.S_ISREG(st.st_mode):
+        raise InputError("exists and is not a regular file (a device or FIFO?)", file=path)
+    # Mode bits first: root may write anything, but a 444 file is meant to stay as it is.
+    if not st.st_mode & 0o222 or not os.access(path, os.W_OK):
+        raise InputError("is read-only: make it writable or choose another results file", file=path)
+
+
+def write_atomic(path: Path, data: bytes | bytearray | memoryview) -> None:
+    """Put ``data`` at ``path`` atomically, keeping the mode of the file it replaces."""
+    path = Path(path)
+    check_target(path)
+    remove_stale_temps(path)
+    try:
+        mode: int | None = stat.S_IMODE(os.stat(path).st_mode)
+    except FileNotFoundError:
+        mode = None  # a new file: 0o666 less the umask, as os.open gives it
+    except OSError as exc:
+        raise WriteError(_cannot(path, exc, True)) from None
+    # The name is chosen before the file exists, so that an exception at any instant after
+    # os.open (a signal between two bytecodes) still knows what to remove.
+    tmp = path.parent / f".{path.name}.{os.getpid()}.{secrets.token_hex(8)}.tmp"
+    window = _SignalWindow()
+    try:
+        with window:
+            try:
+                _write_and_replace(tmp, path, data, mode)
+            except BaseException:
+                # Again: the first signal may have cut the clean-up below short (only the
+                # first one raises, so one of the two clean-ups runs to the end).
+                _remove(tmp)
+                raise
+    except _Interrupted as exc:
+        window.restore()
+        signal_effect(exc.signum)
+        raise WriteError(f"{path}: writing the results file was interrupted") from None
+    except OSError as exc:
+        raise WriteError(_cannot(path, exc, mode is not None)) from None
+    _fsync_folder(path.parent)
+
+
+def temp_name_pattern(path: Path) -> re.Pattern[str]:
+    """The names of the temporary files of writes to ``path`` (group 1: the writer's pid)."""
+    return re.compile(re.escape(f".{path.name}.") + r"(\d+)\.[0-9a-f]{16}\.tmp")
+
+
+def remove_stale_temps(path: Path) -> list[str]:
+    """Remove the temporary files of earlier writes to ``path`` whose process has died
+    (killed by SIGKILL, say); those of live processes stay. Returns the names."""
+    pattern = temp_name_pattern(path)
+    removed: list[str] = []
+    try:
+        names = os.listdir(path.parent)
+    except OSError:
+        return removed
+    for name in names:
+        m = pattern.fullmatch(name)
+        if m is None or _alive(int(m.group(1))):
+            continue
+        try:
+            os.unlink(path.parent / name)
+            removed.append(name)
+        except OSError:
+            pass  # gone already, or not ours to remove: the write itself goes on
+    return removed
+
+
+def _alive(pid: int) -> bool:
+    if pid <= 0 or pid == os.getpid():
+        return True
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:
+        return True  # e.g. EPERM: a process of another user
+    return True
+
+
+def _write_and_replace(
+    tmp: Path, path: Path, data: bytes | bytearray | memoryview, mode: int | None
+) -> None:
+    fd = -1
+    try:
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_CLOEXEC", 0), 0o666)
+        view = memoryview(data).cast("B")
+        while view:
+            view = view[os.write(fd, view) :]
+        if mode is not None:
+            os.fchmod(fd, mode)  # keep the mode of the file replaced
+        os.fsync(fd)  # the data on disk before the name points at it
+        os.close(fd)
+        fd = -1
+        os.replace(tmp, path)
+    except BaseException:
+        if fd >= 0:
+            os.close(fd)
+        _remove(tmp)
+        raise
+
+
+def _remove(tmp: Path) -> None:
+    with suppress(OSError):
+        tmp.unlink(missing_ok=True)
+
+
+def _fsync_folder(folder: Path) -> None:
+    """Make the rename durable; some systems cannot open or fsync a folder: best effort."""
+    try:
+        fd = os.open(folder, os.O_RDONLY)
+    except OSError:
+        return
+    try:
+        os.fsync(fd)
+    except OSError:
+        pass
+    finally:
+        os.close(fd)
+
+
+def _cannot(path: Path, exc: OSError, existed: bool) -> str:
+    why = exc.strerror or str(exc) or type(exc).__name__
+    kept = "the previous file is left as it was" if existed else "no file written"
+    return f"{path}: cannot write the results file ({why}); {kept}"
+
+
+class _Interrupted(BaseException):
+    """A signal during the write (BaseException: no ``except Exception`` may swallow it)."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+class _SignalWindow:
+    """While entered, SIGINT, SIGTERM and SIGHUP raise _Interrupted (the first one only: a
+    second signal must not cut the clean-up short), and SIGXFSZ is ignored so that an
+    exceeded ``ulimit -f`` is an EFBIG error rather than death. Signals the process ignores
+    stay ignored. Handlers can only be set in the main thread: elsewhere this does nothing.
+
+    ``restore`` puts the previous handlers back; __exit__ calls it, and so must whoever
+    catches an _Interrupted raised before or during __exit__ (a signal can strike at any
+    bytecode), which is why it is idempotent."""
+
+    def __init__(self) -> None:
+        self.previous: dict[int, _Handler] = {}
+        self.fired: list[int] = []
+
+    def _handler(self, signum: int, frame: FrameType | None) -> None:
+        if not self.fired:
+            self.fired.append(signum)
+            raise _Interrupted(signum)
+
+    def __enter__(self) -> None:
+        if threading.current_thread() is not threading.main_thread():
+            return
+        for sig in _CAUGHT:
+            old = signal.getsignal(sig)
+            if old is not signal.SIG_IGN:
+                self.previous[sig] = old  # (before the handler is set: see restore)
+                signal.signal(sig, self._handler)
+        if hasattr(signal, "SIGXFSZ"):
+            self.previous[signal.SIGXFSZ] = signal.getsignal(signal.SIGXFSZ)
+            signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+
+    def __exit__(self, *exc: object) -> None:
+        self.restore()
+
+    def restore(self) -> None:
+        for sig, old in self.previous.items():
+            signal.signal(sig, old if old is not None else signal.SIG_DFL)
+
+
+def signal_effect(signum: int) -> None:
+    """After the clean-up, do what the signal would have done without our handler."""
+    old = signal.getsignal(signum)
+    if old is signal.default_int_handler:
+        raise KeyboardInterrupt
+    if old is signal.SIG_DFL or old is None:
+        signal.signal(signum, signal.SIG_DFL)
+        os.kill(os.getpid(), signum)  # ends the process with 128 + signum
+        # Delivery may wait for another thread: the exit status is the same.
+        raise SystemExit(128 + signum)
+    if callable(old):
+        old(signum, None)
