@@ -1,4 +1,12 @@
-"""Unwritable results files (issue 10, part 4).
+"""Damaged, foreign and unwritable results files (issue 10, parts 3 and 4).
+
+Reading: `seakeep show` on any corrupt, foreign or unreadable file exits 2 with one line
+naming the file and what is wrong; never a traceback, a hang or a crash. The corrupt files
+are made here, reproducibly (fixed seed): copies of a small valid results file with bits
+flipped or 512-byte blocks zeroed; the foreign ones are built with h5py, one per kind. Each is
+shown in a child process, so that a hang or a crash would be seen as such: a forked copy of
+one Python process that imported seakeep once (a fresh `python -m seakeep.cli` per file
+costs 0.8 s of imports; two files go through that real entry point too).
 
 Writing: a full disk or a file size limit is one line, exit 1, the old file intact; a signal
 during the write leaves no temporary file and no half file; a killed writer's temporary file
@@ -14,19 +22,22 @@ import random
 import resource
 import shutil
 import signal
+import struct
 import subprocess
 import sys
 import time
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+import h5py
 import numpy as np
 import pytest
 from typer.testing import CliRunner
 
 from seakeep.cli import app
 from seakeep.errors import InputError
-from seakeep.io import atomic
+from seakeep.io import atomic, hdf5
 from seakeep.io.atomic import WriteError, remove_stale_temps, temp_name_pattern
 from seakeep.io.hdf5 import Group, Variable, read_results, write_results
 from tests.conftest import HULLS, REPO
@@ -51,6 +62,469 @@ def hydrostatics(out: Path, *extra: str) -> Path:
 def good(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A small valid results file (16 kB), as `seakeep hydrostatics` writes it."""
     return hydrostatics(tmp_path_factory.mktemp("good") / "box-barge.h5")
+
+
+# --- damaged copies ------------------------------------------------------------------------
+
+
+def corrupt_copies(good: bytes, n: int, seed: int) -> Iterator[tuple[str, bytes]]:
+    """``n`` damaged copies of ``good``: in turn 1 to 8 flipped bits, and one 512-byte block
+    zeroed (a bad sector, a hole in a sparse copy)."""
+    rng = random.Random(seed)
+    for i in range(n):
+        data = bytearray(good)
+        if i % 2 == 0:
+            for _ in range(rng.randint(1, 8)):
+                data[rng.randrange(len(data))] ^= 1 << rng.randrange(8)
+            yield f"flip{i:03d}", bytes(data)
+        else:
+            start = 512 * rng.randrange(-(-len(data) // 512))
+            end = min(start + 512, len(data))
+            data[start:end] = bytes(end - start)
+            yield f"zero{i:03d}", bytes(data)
+
+
+# --- foreign files, one builder per kind ----------------------------------------------------
+
+
+def _amend(change: Callable[[h5py.File], object]) -> Callable[[Path, Path], None]:
+    """A copy of the valid file with ``change`` made by h5py."""
+
+    def build(good: Path, dest: Path) -> None:
+        shutil.copy(good, dest)
+        with h5py.File(dest, "a") as f:
+            change(f)
+
+    return build
+
+
+def _rebuilt(
+    change: Callable[[h5py.File], object], **options: object
+) -> Callable[[Path, Path], None]:
+    """The valid file's content copied into a new file made with ``options``, then ``change``."""
+
+    def build(good: Path, dest: Path) -> None:
+        with h5py.File(good, "r") as src, h5py.File(dest, "w", **options) as f:
+            for key, value in src.attrs.items():
+                f.attrs[key] = value
+            for name in src:
+                src.copy(src[name], f, name)
+            change(f)
+
+    return build
+
+
+def _patched(
+    change: Callable[[h5py.File], object], old: int, new: int
+) -> Callable[[Path, Path], None]:
+    """After ``change``, every 8-byte little-endian ``old`` in the file becomes ``new``: a
+    dataspace that claims far more values than were written."""
+
+    def build(good: Path, dest: Path) -> None:
+        _amend(change)(good, dest)
+        data = dest.read_bytes()
+        assert data.count(struct.pack("<Q", old)) >= 1
+        dest.write_bytes(data.replace(struct.pack("<Q", old), struct.pack("<Q", new)))
+
+    return build
+
+
+def _bytes(data: bytes) -> Callable[[Path, Path], None]:
+    return lambda good, dest: dest.write_bytes(data)
+
+
+def _truncated(good: Path, dest: Path) -> None:
+    dest.write_bytes(good.read_bytes()[:4096])
+
+
+def _foreign_hdf5(good: Path, dest: Path) -> None:
+    with h5py.File(dest, "w") as f:
+        f["temperature"] = np.linspace(0, 1, 5)
+        f.attrs["institution"] = "elsewhere"
+
+
+def _fifo(good: Path, dest: Path) -> None:
+    os.mkfifo(dest)
+
+
+def _folder(good: Path, dest: Path) -> None:
+    dest.mkdir()
+
+
+def _hydro(f: h5py.File) -> h5py.Group:
+    return f["hydrostatics"]
+
+
+def _regions(f: h5py.File) -> None:
+    ds = _hydro(f).create_dataset("source", data=np.arange(4.0))
+    _hydro(f).create_dataset("regions", data=[ds.regionref[1:3]], dtype=h5py.regionref_dtype)
+
+
+def _scalars(f: h5py.File) -> None:
+    g = f.create_group("extra")
+    g["count"] = np.int64(7)
+    g["flag"] = np.bool_(True)
+    g["label"] = "a scalar string"
+    g["z"] = np.complex128(1 - 2j)
+
+
+def _kinds(f: h5py.File) -> None:
+    g = f.create_group("kinds")
+    g["flags"] = np.array([True, False, True])
+    g["small"] = np.arange(3, dtype=np.int8)
+    g["unsigned"] = np.arange(3, dtype=np.uint16)
+    g["half"] = np.linspace(0, 1, 3).astype(np.float16)
+    g["z64"] = (np.arange(3) + 1j).astype(np.complex64)
+    g["none"] = np.zeros(0)
+    g["nans"] = np.full(3, np.nan)
+    g["fixed"] = np.array([b"ab", b"cd"])
+
+
+def _markup(f: h5py.File) -> None:
+    g = f.create_group("[red]g")  # (no "/" in a name: HDF5 reads it as a path)
+    ds = g.create_dataset("x[bold]", data=np.ones(2))
+    ds.attrs["units"] = "[/]\x1b[31mred"
+
+
+def _bad_name(f: h5py.File) -> None:
+    g = _hydro(f)  # (one Group object: its id must live through the call)
+    g.id.links.create_hard(b"\xff\xfe", g.id, b"bmt")
+
+
+def _no_scales(f: h5py.File) -> None:
+    g = f.create_group("plain")
+    g.create_dataset("table", data=np.arange(12.0).reshape(3, 4)).attrs["units"] = "m"
+
+
+def _huge_attribute(f: h5py.File) -> None:
+    f.attrs["big"] = "x" * (2 << 20)  # 2 MiB: large, but a file may hold it
+    f.attrs["many"] = np.arange(1 << 20, dtype=np.float64)  # 8 MiB
+
+
+def _external_storage(f: h5py.File) -> None:
+    _hydro(f).create_dataset("raw", shape=(4,), dtype="f8", external=[("raw.bin", 0, 32)])
+
+
+@dataclass(frozen=True)
+class Kind:
+    build: Callable[[Path, Path], None]
+    status: int  # the exit code of `seakeep show`
+    says: str  # in the error line (exit 2) or in the tables (exit 0)
+
+
+FOREIGN: dict[str, Kind] = {
+    "text": Kind(_bytes(b"a results file? no\n"), 2, "not an HDF5 file"),
+    "empty": Kind(_bytes(b""), 2, "empty file"),
+    "png": Kind(_bytes(b"\x89PNG\r\n\x1a\n" + bytes(600)), 2, "not an HDF5 file"),
+    "truncated": Kind(_truncated, 2, "corrupt HDF5"),
+    "fifo": Kind(_fifo, 2, "not a regular file"),
+    "folder": Kind(_folder, 2, "is a folder"),
+    "foreign-hdf5": Kind(_foreign_hdf5, 2, "no seakeep_version"),
+    "vlen": Kind(
+        _amend(
+            lambda f: _hydro(f).create_dataset(
+                "ragged",
+                data=np.array([np.arange(3), np.arange(2)], dtype=object),
+                dtype=h5py.vlen_dtype("i4"),
+            )
+        ),
+        2,
+        "variable-length sequences",
+    ),
+    "compound": Kind(
+        _amend(
+            lambda f: _hydro(f).create_dataset(
+                "pairs", data=np.zeros(3, dtype=[("x", "f8"), ("y", "i4")])
+            )
+        ),
+        2,
+        "compound datatype (x, y)",
+    ),
+    "object-references": Kind(
+        _amend(lambda f: _hydro(f).create_dataset("refs", data=[f.ref], dtype=h5py.ref_dtype)),
+        2,
+        "HDF5 references",
+    ),
+    "region-references": Kind(_amend(_regions), 2, "HDF5 references"),
+    "array-datatype": Kind(
+        _amend(lambda f: _hydro(f).create_dataset("vec", shape=(2,), dtype="(3,)f8")),
+        2,
+        "array datatype",
+    ),
+    "opaque": Kind(
+        _amend(lambda f: _hydro(f).create_dataset("blob", data=np.zeros(2, dtype="V8"))),
+        2,
+        "does not write",
+    ),
+    "committed-datatype": Kind(
+        _amend(lambda f: _hydro(f).__setitem__("kind", np.dtype("f8"))), 2, "named datatype"
+    ),
+    "null-dataspace": Kind(
+        _amend(lambda f: _hydro(f).__setitem__("nothing", h5py.Empty("f8"))), 2, "null dataspace"
+    ),
+    "null-attribute": Kind(
+        _amend(lambda f: f.attrs.__setitem__("nothing", h5py.Empty("f8"))), 2, "null dataspace"
+    ),
+    "root-dataset": Kind(
+        _amend(lambda f: f.__setitem__("loose", np.ones(3))), 2, "dataset at the root"
+    ),
+    "nested-group": Kind(
+        _amend(lambda f: _hydro(f).create_group("inner")), 2, "/hydrostatics/inner is a nested"
+    ),
+    "external-link": Kind(
+        _amend(lambda f: _hydro(f).__setitem__("ext", h5py.ExternalLink("other.h5", "/x"))),
+        2,
+        "external link (to other.h5)",
+    ),
+    "soft-link-nowhere": Kind(
+        _amend(lambda f: _hydro(f).__setitem__("lost", h5py.SoftLink("/nowhere"))),
+        2,
+        "soft link (to /nowhere)",
+    ),
+    "soft-link-group": Kind(
+        _amend(lambda f: f.__setitem__("alias", h5py.SoftLink("/hydrostatics"))), 2, "soft link"
+    ),
+    "external-storage": Kind(_amend(_external_storage), 2, "in other files"),
+    "claims-huge-dataset": Kind(
+        _patched(
+            lambda f: _hydro(f).create_dataset("wide", data=np.ones(54321, "i1")), 54321, 1 << 50
+        ),
+        2,
+        "corrupt HDF5",
+    ),
+    "claims-huge-attribute": Kind(
+        _patched(lambda f: f.attrs.__setitem__("long", np.ones(4321, "i1")), 4321, 1 << 50),
+        2,
+        "corrupt HDF5",
+    ),
+    "bad-utf8-name": Kind(_amend(_bad_name), 2, "not UTF-8"),
+    "bad-utf8-attribute": Kind(
+        _amend(lambda f: f.attrs.__setitem__("note", np.bytes_(b"\xff\xfe"))), 2, "not UTF-8"
+    ),
+    # Valid files that seakeep can show: it does, exit 0.
+    "scalar-datasets": Kind(_amend(_scalars), 0, "a scalar string"),
+    "number-kinds": Kind(_amend(_kinds), 0, "/kinds"),
+    "markup-and-escapes": Kind(_amend(_markup), 0, "x[bold]"),
+    "no-dimension-scales": Kind(_amend(_no_scales), 0, "/plain"),
+    "huge-attribute": Kind(_rebuilt(_huge_attribute, libver="latest"), 0, "/hydrostatics"),
+    "user-block": Kind(_rebuilt(lambda f: None, userblock_size=512), 0, "/hydrostatics"),
+}
+
+
+# --- `seakeep show` in forked children of one process ---------------------------------------
+
+SHOW_SERVER = r"""
+import contextlib, io, json, os, sys, time, signal, traceback
+from seakeep.cli import app
+
+warm, jobs = sys.argv[1], json.load(sys.stdin)  # [[timeout, path], ...]
+# Once before the forks: the imports and lazy set-up of a first `show` (0.1 s, and more for
+# the first tables), which each child would repeat otherwise.
+with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+    try:
+        app(["show", warm], prog_name="seakeep")
+    except SystemExit:
+        pass
+
+
+def start(timeout, path):
+    pid = os.fork()
+    if pid:
+        return pid
+    code = 70
+    try:
+        for fd, suffix in ((1, ".out"), (2, ".err")):
+            os.dup2(os.open(path + suffix, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644), fd)
+        try:
+            app(["show", "--timeout", timeout, path], prog_name="seakeep")
+            code = 0
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+    except BaseException:
+        traceback.print_exc()
+    finally:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+
+
+running = {}  # pid -> (path, start time)
+while jobs or running:
+    while jobs and len(running) < 4:
+        timeout, path = jobs.pop(0)
+        running[start(timeout, path)] = (path, time.monotonic())
+    time.sleep(0.002)
+    for pid, (path, t0) in list(running.items()):
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            code = os.waitstatus_to_exitcode(status)
+        elif time.monotonic() - t0 > 30:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            code = "hang"
+        else:
+            continue
+        del running[pid]
+        print(json.dumps({"path": path, "code": code, "seconds": time.monotonic() - t0}))
+"""
+
+
+@dataclass(frozen=True)
+class Shown:
+    code: int | str  # exit code, minus the signal number of a crash, or "hang"
+    out: str
+    err: str
+    seconds: float
+
+
+def show_all(jobs: dict[Path, float], warm: Path) -> dict[Path, Shown]:
+    """`seakeep show --timeout T F` for each file F and its T, each in a fork of one process
+    (which showed the valid file ``warm`` first)."""
+    proc = subprocess.run(
+        [PY, "-c", SHOW_SERVER, str(warm)],
+        input=json.dumps([[str(t), str(path)] for path, t in jobs.items()]),
+        env=ENV,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr
+    shown = {}
+    for line in proc.stdout.splitlines():
+        row = json.loads(line)
+        path = Path(row["path"])
+        text = {s: Path(f"{path}{s}").read_text(errors="replace") for s in (".out", ".err")}
+        shown[path] = Shown(row["code"], text[".out"], text[".err"], row["seconds"])
+    assert sorted(shown) == sorted(jobs)
+    return shown
+
+
+def assert_clean(path: Path, shown: Shown, statuses: tuple[int, ...] = (0, 2)) -> None:
+    """Exit 0 with tables and nothing on stderr, or exit 2 with one `error:` line naming
+    the file; never a traceback, a crash or a hang, nor raw control characters."""
+    what = f"{path.name}: {shown}"
+    assert shown.code in statuses, what
+    assert "Traceback" not in shown.out + shown.err, what
+    assert "\x1b" not in shown.out + shown.err, what
+    if shown.code == 2:
+        lines = shown.err.splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error:"), what
+        assert path.name in lines[0], what
+        assert shown.out == "", what
+    else:
+        assert shown.err == "" and "/hydrostatics" in shown.out, what
+
+
+# --- reading: damaged and foreign files -----------------------------------------------------
+
+DAMAGED = 60  # copies, seed 10
+
+
+@pytest.fixture(scope="module")
+def shown(good: Path, tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, Shown]]:
+    """Every damaged copy and every foreign kind, shown by one server (its start-up, 1 s,
+    once). A damaged copy has 0.5 s to be read (a valid one takes 0.03 s), a foreign one 1 s."""
+    folder = tmp_path_factory.mktemp("shown")
+    damaged, foreign = {}, {}
+    for name, data in corrupt_copies(good.read_bytes(), DAMAGED, seed=10):
+        damaged[name] = folder / f"{name}.h5"
+        damaged[name].write_bytes(data)
+    for name, kind in FOREIGN.items():
+        foreign[name] = folder / f"{name}.h5"
+        kind.build(good, foreign[name])
+    jobs = {path: 0.5 for path in damaged.values()} | {path: 1.0 for path in foreign.values()}
+    out = show_all(jobs, good)
+    return {name: (path, out[path]) for name, path in (damaged | foreign).items()}
+
+
+def test_damaged_copies_are_one_line_errors_or_shown(
+    shown: dict[str, tuple[Path, Shown]],
+) -> None:
+    """60 damaged copies: exit 2 naming the file and the damage, or exit 0 where the damage
+    missed what the reader checks; no traceback, no hang, no crash."""
+    damaged = [shown[name] for name, _ in corrupt_copies(b"x", DAMAGED, seed=10)]
+    for path, s in damaged:
+        assert_clean(path, s)
+    errors = [s.err for _, s in damaged if s.code == 2]
+    assert len(errors) >= 30  # most damage is found (48 of 60 when this was written)
+    assert all("corrupt HDF5" in e or "not an HDF5" in e or "seakeep results" in e for e in errors)
+    assert max(s.seconds for _, s in damaged) < 10
+
+
+def test_foreign_kinds(shown: dict[str, tuple[Path, Shown]]) -> None:
+    """Each kind of foreign content: exit 2 saying what is foreign, or shown (exit 0) when
+    it is valid content seakeep can show."""
+    for name, kind in FOREIGN.items():
+        path, s = shown[name]
+        if kind.status == 0:
+            assert s.code == 0 and s.err == "", (name, s)
+            assert kind.says in s.out, (name, s.out)
+            assert "Traceback" not in s.out and "\x1b" not in s.out
+        else:
+            assert_clean(path, s, (2,))
+            assert kind.says in s.err, (name, s.err)
+    markup = shown["markup-and-escapes"][1].out
+    assert "/[red]g" in markup and "[/]\\x1b[31mred" in markup  # as written, escaped
+    assert "(none)" in shown["number-kinds"][1].out
+
+
+def test_the_real_entry_point(shown: dict[str, tuple[Path, Shown]], tmp_path: Path) -> None:
+    """`python -m seakeep.cli show` itself, on a text file and on a damaged copy that made
+    the HDF5 library loop (some have a zeroed block in a global heap): one line, exit 2."""
+    text = tmp_path / "notes.h5"
+    text.write_text("not HDF5\n")
+    cases = {text: "not an HDF5 file"}
+    looping = [p for p, s in shown.values() if "did not finish" in s.err]
+    if looping:  # 5 of the 60 with HDF5 2.0.0 (the in-process test covers a fixed HDF5)
+        cases[looping[0]] = "reading did not finish in 0.5 s"
+    procs = {
+        path: subprocess.Popen(
+            [PY, "-m", "seakeep.cli", "show", "--timeout", "0.5", str(path)],
+            env=ENV,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for path in cases
+    }
+    for path, proc in procs.items():
+        out, err = proc.communicate(timeout=60)
+        assert proc.returncode == 2, (out, err)
+        assert err.startswith(f"error: {path}: ") and cases[path] in err, err
+        assert len(err.splitlines()) == 1 and out == ""
+
+
+def test_a_crash_or_a_loop_in_the_reader_is_a_clean_error(tmp_path: Path) -> None:
+    where = tmp_path / "f.h5"
+    with pytest.raises(InputError, match=r"f\.h5: corrupt HDF5: the HDF5 library crashed.*SIGSEGV"):
+        hdf5._isolated(lambda: os.kill(os.getpid(), signal.SIGSEGV), 5.0, where)
+    t0 = time.monotonic()
+    with pytest.raises(InputError, match=r"corrupt HDF5: reading did not finish in 0\.3 s"):
+        hdf5._isolated(lambda: time.sleep(60), 0.3, where)
+    assert time.monotonic() - t0 < 5
+    assert hdf5._isolated(lambda: {"a": np.arange(3)}, 5.0, where)["a"].tolist() == [0, 1, 2]
+
+
+def test_size_limits_are_checked_before_reading(
+    good: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    path = tmp_path / "big.h5"
+    FOREIGN["huge-attribute"].build(good, path)
+    attrs, _ = read_results(path)
+    assert len(attrs["big"]) == 2 << 20  # type: ignore[arg-type]
+    monkeypatch.setattr(hdf5, "MAX_ATTRIBUTE_BYTES", 4 << 20)  # the forked reader has it too
+    with pytest.raises(InputError, match=r"attribute 'many' of / holds 8 MiB, more than"):
+        read_results(path)
+    monkeypatch.setattr(hdf5, "MAX_DATASET_BYTES", 4)
+    with pytest.raises(InputError, match=r"/hydrostatics/\w+ holds 8 bytes, more than"):
+        read_results(good)
+
+
+def test_read_results_keeps_what_seakeep_wrote(good: Path) -> None:
+    attrs, groups = read_results(good)
+    assert attrs["seakeep_version"] and "input_0_text" in attrs
+    draught = groups["hydrostatics"]["draught"]
+    assert draught.data.shape == () and draught.units == "m" and float(draught.data) == 5.0
 
 
 # --- writing: full disks, file size limits, links, modes ------------------------------------

@@ -172,23 +172,30 @@ def print_rao(run: "RaoRun", rao: "RaoRun | None" = None) -> None:
 
 @app.command()
 @guarded
-def show(file: Annotated[Path, typer.Argument(help="results file (HDF5)")]) -> None:
+def show(
+    file: Annotated[Path, typer.Argument(help="results file (HDF5)")],
+    timeout: Annotated[
+        float | None,
+        typer.Option(
+            help="give up reading after this many seconds (a damaged file can make the HDF5 "
+            "library loop); default 10 s plus 1 s per 20 MB",
+            show_default=False,
+        ),
+    ] = None,
+) -> None:
     """Print what a results file holds, as tables."""
     from seakeep.io.hdf5 import read_results
-    from seakeep.report.tables import variables_table
+    from seakeep.report.tables import printable, variables_table
 
-    if not file.is_file():
-        raise InputError("results file not found", file=file)
-    try:
-        attrs, groups = read_results(file)
-    except OSError as exc:
-        raise InputError(f"not a readable HDF5 file ({exc})", file=file) from None
-    out.print(f"[bold]{file}[/]  seakeep {attrs.get('seakeep_version', '?')}", highlight=False)
+    if timeout is not None and not 0 < timeout < float("inf"):
+        raise InputError(f"expected a number of seconds > 0, found {timeout}", key="--timeout")
+    # Every way the file can be wrong is an InputError naming it (read_results).
+    attrs, groups = read_results(file, timeout=timeout)
+    version = printable(attrs.get("seakeep_version", "?"))
+    out.print(f"[bold]{printable(file)}[/]  seakeep {version}", highlight=False)
     for key in sorted(k for k in attrs if k.endswith("_name") and k.startswith("input_")):
         i = key.split("_")[1]
-        out.print(
-            f"  input {attrs[key]}  sha256 {str(attrs.get(f'input_{i}_sha256'))[:16]}...",
-            highlight=False,
-        )
+        sha = printable(str(attrs.get(f"input_{i}_sha256"))[:16])
+        out.print(f"  input {printable(attrs[key])}  sha256 {sha}...", highlight=False)
     for name, variables in groups.items():
         out.print(variables_table(name, variables))

@@ -2,25 +2,40 @@
 
 The writer builds the file in memory and seakeep.io.atomic puts it in place (a temporary file
 renamed when complete), so neither an interrupted run nor a full disk leaves a half-written
-file. Each group holds its coordinates as HDF5 dimension scales attached to every variable, so
-``xarray.open_dataset(path, group=..., engine="h5netcdf")`` reads named dimensions. Complex
-data is stored natively (h5py compound r/i). Root attributes carry the version, conventions and
-the input files' text and SHA-256.
+file. The reader turns any file, however damaged or foreign, into either its content or an
+InputError saying what is wrong (read_results). Each group holds its coordinates as HDF5
+dimension scales attached to every variable, so ``xarray.open_dataset(path, group=...,
+engine="h5netcdf")`` reads named dimensions. Complex data is stored natively (h5py compound
+r/i). Root attributes carry the version, conventions and the input files' text and SHA-256.
 """
 
 from __future__ import annotations
 
+import contextlib
+import faulthandler
+import functools
 import io
-from collections.abc import Iterable, Mapping
+import math
+import os
+import pickle
+import select
+import signal
+import stat
+import threading
+import time
+import warnings
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NoReturn, TypeVar, cast
 
 import h5py
 import numpy as np
 
 from seakeep import __version__
 from seakeep.conventions import PHASE_REFERENCE, TIME_CONVENTION
-from seakeep.io.atomic import check_target, write_atomic
+from seakeep.errors import InputError, SeakeepError
+from seakeep.io.atomic import check_target, signal_effect, write_atomic
 from seakeep.model.source import Source
 
 
@@ -140,37 +155,428 @@ class StoredVariable:
 
 Groups = dict[str, dict[str, StoredVariable]]
 
+HDF5_SIGNATURE = b"\x89HDF\r\n\x1a\n"
+# One dataset may hold up to this much, an attribute up to the smaller figure: a corrupt
+# dataspace can claim petabytes, and seakeep's results are megabytes.
+MAX_DATASET_BYTES = 1 << 30
+MAX_ATTRIBUTE_BYTES = 64 << 20
+# A corrupt file can make the HDF5 library loop for ever (e.g. a zeroed global heap), so the
+# read has a time bound: this many seconds, plus one per READ_RATE bytes of file.
+READ_TIMEOUT = 10.0
+READ_RATE = 20e6
+_MISSING = object()
 
-def read_results(path: str | Path) -> tuple[dict[str, object], Groups]:
-    """Root attributes and ``{group: {name: StoredVariable}}`` of a results file."""
-    out: dict[str, dict[str, StoredVariable]] = {}
-    with h5py.File(path, "r") as f:
-        attrs = {k: _plain(v) for k, v in f.attrs.items()}
-        for gname, g in f.items():
+
+def read_results(
+    path: str | Path, *, timeout: float | None = None
+) -> tuple[dict[str, object], Groups]:
+    """Root attributes and ``{group: {name: StoredVariable}}`` of a results file.
+
+    Whatever is wrong with the file is an InputError naming it: not found, not HDF5, not a
+    seakeep file, or corrupt. The layout seakeep writes is required: top-level groups of
+    datasets (hard links) of numbers, booleans, complex numbers or text, and a
+    ``seakeep_version`` attribute; anything else is named as "not a seakeep results file".
+    Missing units or dimension scales read as empty.
+
+    The HDF5 library can loop or crash on damaged files, so the reading runs in a child
+    process (where ``fork`` exists and no other thread runs) and ends after ``timeout``
+    seconds (default: READ_TIMEOUT plus the file size over READ_RATE).
+    """
+    path = Path(path)
+    if timeout is not None and not 0 < timeout < math.inf:
+        raise ValueError(f"timeout must be a number of seconds > 0, not {timeout}")
+    size = _check_hdf5_file(path)
+    if timeout is None:
+        timeout = READ_TIMEOUT + size / READ_RATE
+    return _isolated(functools.partial(_read, path, size), timeout, path)
+
+
+def _check_hdf5_file(path: Path) -> int:
+    """The file's size, once it is a regular file holding the HDF5 signature where HDF5
+    looks for it (offset 0, 512, 1024, 2048, ...): a quick, clear answer for other files."""
+    try:
+        # O_NONBLOCK: opening a FIFO must not wait for a writer.
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise InputError("results file not found", file=path) from None
+    except OSError as exc:
+        raise InputError(f"cannot read the file ({exc.strerror or exc})", file=path) from None
+    try:
+        st = os.fstat(fd)
+        if stat.S_ISDIR(st.st_mode):
+            raise InputError("is a folder, not a results file", file=path)
+        if not stat.S_ISREG(st.st_mode):
+            raise InputError("is not a regular file (a device or FIFO?)", file=path)
+        if st.st_size == 0:
+            raise InputError("empty file: not an HDF5 results file", file=path)
+        offset = 0
+        while offset + len(HDF5_SIGNATURE) <= st.st_size:
+            if os.pread(fd, len(HDF5_SIGNATURE), offset) == HDF5_SIGNATURE:
+                return st.st_size
+            offset = max(512, 2 * offset)
+        raise InputError("not an HDF5 file (no HDF5 signature)", file=path)
+    except OSError as exc:
+        raise InputError(f"cannot read the file ({exc.strerror or exc})", file=path) from None
+    finally:
+        os.close(fd)
+
+
+class _Bad(Exception):
+    """What is wrong with the file (becomes an InputError naming it)."""
+
+
+def _corrupt(what: str, exc: BaseException) -> _Bad:
+    return _Bad(f"corrupt HDF5: cannot {what} ({_why(exc)})")
+
+
+def _foreign(what: str) -> _Bad:
+    return _Bad(f"not a seakeep results file: {what}")
+
+
+def _why(exc: BaseException) -> str:
+    """The error's message in one line (h5py's KeyError quotes it; HDF5 2.0 says "Unable to
+    synchronously open" where "Unable to open" says it all)."""
+    text = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
+    text = " ".join(text.replace("synchronously ", "").split()) or type(exc).__name__
+    return text if len(text) <= 160 else text[:157] + "..."
+
+
+def _signame(signum: int) -> str:
+    try:
+        return signal.Signals(signum).name
+    except ValueError:
+        return f"signal {signum}"
+
+
+def _read(path: Path, size: int) -> tuple[dict[str, object], Groups]:
+    """The reading itself (in the child process): every step that can fail on a damaged
+    file is guarded and says what it could not read."""
+    try:
+        f = h5py.File(path, "r", locking=False)  # files are replaced, never changed in place
+    except Exception as exc:
+        raise _corrupt("open the file", exc) from None
+    with f:
+        attrs = {name: _attribute(f, name, "", size) for name in _names(f.attrs, "/", "attributes")}
+        if "seakeep_version" not in attrs:
+            raise _foreign("no seakeep_version attribute (a file of another program?)")
+        out: Groups = {}
+        for gname in _names(f, "/", "members"):
+            g = _member(f, gname, "/" + gname)
             if not isinstance(g, h5py.Group):
-                continue
+                raise _foreign(f"/{gname} is a dataset at the root (seakeep keeps them in groups)")
             out[gname] = {}
-            for name, ds in g.items():
-                dims = tuple(d[0].name.rsplit("/", 1)[-1] if len(d) else "" for d in ds.dims)
-                data = ds[()]
-                if ds.dtype.kind == "O" or h5py.check_string_dtype(ds.dtype):
-                    data = np.array(ds.asstr()[()])
-                out[gname][name] = StoredVariable(dims, data, _units(g, name, ds))
+            for name in _names(g, f"/{gname}", "members"):
+                where = f"/{gname}/{name}"
+                ds = _member(g, name, where)
+                if not isinstance(ds, h5py.Dataset):
+                    raise _foreign(f"{where} is a nested group")
+                out[gname][name] = _variable(g, name, ds, where, size)
     return attrs, out
 
 
-def _units(group: h5py.Group, name: str, ds: h5py.Dataset) -> object:
+def _names(container: h5py.Group | h5py.AttributeManager, where: str, what: str) -> list[str]:
+    try:
+        names = list(container)
+    except Exception as exc:
+        raise _corrupt(f"list the {what} of {where}", exc) from None
+    for name in names:
+        _text(name, f"a name in {where}")
+    return names
+
+
+def _member(group: h5py.Group, name: str, where: str) -> h5py.Group | h5py.Dataset:
+    """The object behind a hard link; soft and external links are not followed (one could
+    lead anywhere, even to another file)."""
+    try:
+        link = group.get(name, getlink=True)
+    except Exception as exc:
+        raise _corrupt(f"read the link {where}", exc) from None
+    if isinstance(link, h5py.SoftLink):
+        raise _foreign(f"{where} is a soft link (to {link.path})")
+    if isinstance(link, h5py.ExternalLink):
+        raise _foreign(f"{where} is an external link (to {link.filename})")
+    if link is None:  # listed, yet not found
+        raise _Bad(f"corrupt HDF5: cannot read the link {where}")
+    if not isinstance(link, h5py.HardLink):
+        raise _foreign(f"{where} is a link of an unknown kind")
+    try:
+        obj = group[name]
+    except Exception as exc:
+        raise _corrupt(f"open {where}", exc) from None
+    if not isinstance(obj, (h5py.Group, h5py.Dataset)):
+        raise _foreign(f"{where} is a named datatype, not a group or dataset")
+    return obj
+
+
+def _datatype(dtype: np.dtype, where: str) -> str:
+    """``"text"`` or ``"number"``; a datatype seakeep does not write is foreign."""
+    if h5py.check_string_dtype(dtype) is not None:
+        return "text"
+    if dtype.subdtype is not None:
+        raise _foreign(f"{where} has an array datatype ({dtype})")
+    if h5py.check_ref_dtype(dtype) is not None:
+        raise _foreign(f"{where} holds HDF5 references")
+    if h5py.check_vlen_dtype(dtype) is not None:
+        raise _foreign(f"{where} holds variable-length sequences")
+    if dtype.names is not None:
+        raise _foreign(f"{where} has a compound datatype ({', '.join(dtype.names)})")
+    if dtype.kind not in "biufc":
+        raise _foreign(f"{where} has a datatype seakeep does not write ({dtype})")
+    return "number"
+
+
+def _check_size(count: int, stored: int, memory: int, limit: int, where: str, size: int) -> None:
+    """Before reading: a dataspace claiming more than the file holds is corrupt, and more
+    than ``limit`` bytes is refused (corrupt shapes claim petabytes)."""
+    if stored > size:
+        raise _Bad(
+            f"corrupt HDF5: {where} claims {count} values ({_bytes(stored)}), more than the "
+            f"whole file ({_bytes(size)})"
+        )
+    if memory > limit:
+        raise _Bad(f"{where} holds {_bytes(memory)}, more than seakeep reads ({_bytes(limit)})")
+
+
+def _bytes(n: int) -> str:
+    if n < 1024:
+        return f"{n} bytes"
+    value = float(n)
+    for unit in ("KiB", "MiB", "GiB", "TiB", "PiB"):
+        value /= 1024
+        if value < 1024:
+            return f"{value:.3g} {unit}"
+    return f"{value / 1024:.3g} EiB"
+
+
+def _variable(
+    group: h5py.Group, name: str, ds: h5py.Dataset, where: str, size: int
+) -> StoredVariable:
+    try:
+        dtype = ds.dtype
+        shape = ds.shape
+        file_item = ds.id.get_type().get_size()
+        plist = ds.id.get_create_plist()
+        layout = plist.get_layout()
+        external = plist.get_external_count()
+        filtered = plist.get_nfilters() > 0
+    except Exception as exc:
+        raise _corrupt(f"read the header of dataset {where}", exc) from None
+    kind = _datatype(dtype, f"dataset {where}")
+    if shape is None:
+        raise _foreign(f"dataset {where} has no data (a null dataspace)")
+    if external or layout == h5py.h5d.VIRTUAL:
+        raise _foreign(f"the data of {where} are in other files")
+    count = math.prod(shape)
+    # Contiguous unfiltered data lie in the file: they cannot be larger than it.
+    stored = count * file_item if layout != h5py.h5d.CHUNKED and not filtered else 0
+    _check_size(count, stored, count * dtype.itemsize, MAX_DATASET_BYTES, where, size)
+    try:
+        # Text in strict UTF-8: seakeep writes nothing else.
+        data = np.array(ds.asstr()[()]) if kind == "text" else np.asarray(ds[()])
+    except Exception as exc:
+        raise _corrupt(f"read dataset {where}", exc) from None
+    if kind == "text":
+        for item in data.ravel():
+            _text(item, f"dataset {where}")
+    return StoredVariable(_dims(ds, where), data, _units(group, name, ds, where, size))
+
+
+def _dims(ds: h5py.Dataset, where: str) -> tuple[str, ...]:
+    """The name of the first dimension scale of each axis ("" where none is attached)."""
+    try:
+        dims = []
+        for dim in ds.dims:
+            scale = dim[0] if len(dim) else None
+            path = scale.name if scale is not None else None
+            dims.append(path.rsplit("/", 1)[-1] if path else "")
+    except Exception as exc:
+        raise _corrupt(f"read the dimension scales of {where}", exc) from None
+    for dim_name in dims:
+        _text(dim_name, f"the dimension names of {where}")
+    return tuple(dims)
+
+
+def _units(group: h5py.Group, name: str, ds: h5py.Dataset, where: str, size: int) -> object:
     """The units attribute, or the distinct units along an axis ("m/m, rad/m per dof")."""
-    along = _plain(ds.attrs.get("units_along", ""))
+    along = _attribute(ds, "units_along", where, size, default="")
     if not along:
-        return _plain(ds.attrs.get("units", ""))
-    axis = str(along).split()[0]
-    per = group[axis].attrs.get(f"{name}_units") if axis in group else None
+        return _attribute(ds, "units", where, size, default="")
+    axis = (str(along).split() or [""])[0]
+    if not axis or "/" in axis or axis in (".", ".."):  # a plain name: no path to elsewhere
+        raise _Bad(f"corrupt HDF5: the attribute 'units_along' of {where} names no axis")
+    per = None
+    try:
+        has_axis = axis in group
+    except Exception as exc:
+        raise _corrupt(f"look up {group.name}/{axis}", exc) from None
+    if has_axis:
+        where_axis = f"{group.name}/{axis}"
+        per = _attribute(
+            _member(group, axis, where_axis), f"{name}_units", where_axis, size, default=None
+        )
     if per is None:
         return f"per {along}"
-    distinct = dict.fromkeys(str(_plain(u)) for u in np.asarray(per).ravel())
+    distinct = dict.fromkeys(str(u) for u in np.asarray(per).ravel())
     return f"{', '.join(distinct)} per {along}"
 
 
-def _plain(value: object) -> object:
-    return value.decode() if isinstance(value, bytes) else value
+def _attribute(
+    obj: h5py.Group | h5py.Dataset | h5py.File,
+    key: str,
+    where: str,
+    size: int,
+    *,
+    default: object = _MISSING,
+) -> object:
+    """One attribute as a plain value (str, number, array), its size checked first."""
+    label = f"attribute {key!r} of {where or '/'}"
+    try:
+        if default is not _MISSING and key not in obj.attrs:
+            return default
+        attr = h5py.h5a.open(obj.id, key.encode())
+        shape = attr.shape
+        dtype = attr.dtype
+        file_item = attr.get_type().get_size()
+        null = attr.get_space().get_simple_extent_type() == h5py.h5s.NULL
+    except Exception as exc:
+        raise _corrupt(f"read the header of the {label}", exc) from None
+    kind = _datatype(dtype, label)
+    if null:
+        raise _foreign(f"{label} has no value (a null dataspace)")
+    count = math.prod(shape)
+    _check_size(count, count * file_item, count * dtype.itemsize, MAX_ATTRIBUTE_BYTES, label, size)
+    try:
+        value = obj.attrs[key]
+    except Exception as exc:
+        raise _corrupt(f"read the {label}", exc) from None
+    if kind == "number":
+        return value
+    items = [_text(v, label) for v in np.asarray(value, dtype=object).ravel()]
+    if np.ndim(value) == 0:
+        return items[0]
+    return np.array(items).reshape(np.shape(value))
+
+
+def _text(value: object, what: str) -> str:
+    """Text as seakeep wrote it: valid UTF-8 (h5py decodes with surrogate escapes)."""
+    try:
+        text = value.decode() if isinstance(value, bytes) else str(value)
+        text.encode("utf-8")
+    except UnicodeError:
+        raise _Bad(f"corrupt HDF5: {what} is not UTF-8 text") from None
+    return text
+
+
+_T = TypeVar("_T")
+
+
+def _isolated(fn: Callable[[], _T], timeout: float, path: Path) -> _T:
+    """``fn()`` in a forked child process, its result pickled back through a pipe.
+
+    A loop or a crash of the HDF5 library on a damaged file (the loop is in C: no Python
+    signal handler can interrupt it) then ends the child, not seakeep: the parent kills it
+    after ``timeout`` s and reports either as an InputError. Without ``fork``, or with other
+    threads running (a forked child would inherit their locks held), ``fn`` runs here.
+    """
+    if not hasattr(os, "fork") or threading.active_count() > 1:
+        return cast(_T, _unpack(_attempt(fn), path))
+    rfd, wfd = os.pipe()
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", DeprecationWarning)  # 3.12+: fork, C threads
+            pid = os.fork()
+    except OSError:  # no memory or process left for a child: read here
+        os.close(rfd)
+        os.close(wfd)
+        return cast(_T, _unpack(_attempt(fn), path))
+    if pid == 0:  # pragma: no cover - the child, measured by the tests through the parent
+        os.close(rfd)
+        _child(fn, wfd, timeout)
+    os.close(wfd)
+    reaped = False
+    try:
+        chunks = []
+        deadline = time.monotonic() + timeout
+        while True:
+            left = deadline - time.monotonic()
+            if left <= 0 or not select.select([rfd], [], [], left)[0]:
+                raise InputError(
+                    f"corrupt HDF5: reading did not finish in {timeout:.3g} s "
+                    "(the HDF5 library loops on damaged structures)",
+                    file=path,
+                )
+            chunk = os.read(rfd, 1 << 20)
+            if not chunk:
+                break
+            chunks.append(chunk)
+        _, status = os.waitpid(pid, 0)
+        reaped = True
+    finally:
+        os.close(rfd)
+        if not reaped:
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+    if os.WIFSIGNALED(status):
+        sig = os.WTERMSIG(status)
+        if sig in _CHILD_DEFAULT:  # e.g. Ctrl-C reached both: act as the parent would have
+            signal_effect(sig)
+            raise SeakeepError(f"{path}: reading was interrupted ({_signame(sig)})")
+        if sig == getattr(signal, "SIGALRM", None):  # the child's own time bound
+            raise InputError(f"corrupt HDF5: reading did not finish in {timeout:.3g} s", file=path)
+        raise InputError(
+            f"corrupt HDF5: the HDF5 library crashed reading it ({_signame(sig)})",
+            file=path,
+        )
+    try:
+        message = pickle.loads(b"".join(chunks))
+    except Exception:
+        raise InputError("corrupt HDF5: the reader ended without a result", file=path) from None
+    return cast(_T, _unpack(message, path))
+
+
+def _attempt(fn: Callable[[], _T]) -> tuple[str, object]:
+    try:
+        return ("ok", fn())
+    except _Bad as exc:
+        return ("bad", str(exc))
+    except InputError as exc:
+        return ("bad", exc.detail)
+    except Exception as exc:  # a case the guards above miss: still the file's fault
+        return ("bad", f"corrupt HDF5: cannot read it ({_why(exc)}, {type(exc).__name__})")
+
+
+def _unpack(message: tuple[str, object], path: Path) -> object:
+    kind, value = message
+    if kind != "ok":
+        raise InputError(str(value), file=path)
+    return value
+
+
+def _child(fn: Callable[[], object], wfd: int, timeout: float) -> NoReturn:  # pragma: no cover
+    """Run ``fn`` and send the outcome; nothing reaches the console (HDF5 error stacks,
+    fault dumps), and the kernel ends the child if it outlives its time (SIGALRM) even when
+    the parent is gone."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, 1)
+        os.dup2(devnull, 2)
+        faulthandler.disable()
+        for sig in (*_CHILD_DEFAULT, signal.SIGALRM):
+            signal.signal(sig, signal.SIG_DFL)
+        signal.setitimer(signal.ITIMER_REAL, timeout + 1)
+        message = _attempt(fn)
+        try:
+            payload = pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL)
+        except Exception as exc:
+            payload = pickle.dumps(("bad", f"cannot pass the values read ({_why(exc)})"))
+        view = memoryview(payload)
+        while view:
+            view = view[os.write(wfd, view) :]
+    finally:
+        os._exit(0)
+
+
+_CHILD_DEFAULT = tuple(
+    getattr(signal, name) for name in ("SIGINT", "SIGTERM", "SIGHUP") if hasattr(signal, name)
+)

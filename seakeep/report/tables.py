@@ -86,18 +86,25 @@ def hydrostatics_tables(h: Hydrostatics, title: str, per_table: int = 6) -> list
 
 def variables_table(group: str, variables: Mapping[str, StoredVariableLike]) -> Table:
     """What a results group holds: name, dims, shape, units and a value summary."""
-    table = Table(title=f"/{group}", title_justify="left")
+    table = Table(title=printable(f"/{group}"), title_justify="left")
     for col in ("name", "dims", "shape", "units", "values"):
         table.add_column(escape(col), justify="right" if col == "values" else "left")
     for name, var in variables.items():
         table.add_row(
-            name,
-            ", ".join(d for d in var.dims if d),
+            printable(name),
+            printable(", ".join(d for d in var.dims if d)),
             "x".join(map(str, var.data.shape)) or "scalar",
-            str(var.units),
-            _summary(var.data),
+            printable(var.units),
+            printable(_summary(var.data)),
         )
     return table
+
+
+def printable(value: object) -> str:
+    """Text from a file as rich markup that prints as written: brackets escaped, control
+    characters (a terminal escape sequence in a damaged name) shown as \\x.. escapes."""
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in str(value))
+    return escape(text)
 
 
 def _summary(data: np.ndarray) -> str:
@@ -105,13 +112,19 @@ def _summary(data: np.ndarray) -> str:
     if data.dtype.kind in "USO":
         items = [str(v) for v in data.ravel()[:6]]
         return " ".join(items) + (" ..." if data.size > 6 else "")
+    if data.size == 0:
+        return "(none)"
     if data.size == 1:
         v = data.ravel()[0]
         return f"{v:.6g}" if np.isrealobj(data) else f"{v:.4g}"
+    values = np.abs(data) if np.iscomplexobj(data) else data
+    known = values[~np.isnan(values)] if values.dtype.kind == "f" else values
+    if known.size == 0:
+        return "nan"  # (nanmin would warn on stderr)
+    low, high = np.min(known), np.max(known)
     if np.iscomplexobj(data):
-        mag = np.abs(data)
-        return f"|.| {np.nanmin(mag):.4g} ... {np.nanmax(mag):.4g}"
-    return f"{np.nanmin(data):.5g} ... {np.nanmax(data):.5g}"
+        return f"|.| {low:.4g} ... {high:.4g}"
+    return f"{low:.5g} ... {high:.5g}"
 
 
 def sections_table(run: SectionsRunLike, omega_index: int | None = None) -> list[Table]:
