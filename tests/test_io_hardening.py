@@ -446,7 +446,7 @@ def test_damaged_copies_are_one_line_errors_or_shown(
     for path, s in damaged:
         assert_clean(path, s)
     errors = [s.err for _, s in damaged if s.code == 2]
-    assert len(errors) >= 30  # most damage is found (48 of 60 when this was written)
+    assert len(errors) >= 40  # most damage is found (52 of 60 when this was written)
     assert all("corrupt HDF5" in e or "not an HDF5" in e or "seakeep results" in e for e in errors)
     assert max(s.seconds for _, s in damaged) < 10
 

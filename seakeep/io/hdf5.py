@@ -87,8 +87,10 @@ def file_image(
     """The bytes of the results file of ``groups`` (an HDF5 file built in memory)."""
     # h5py's file-object driver: HDF5 touches no file (the core driver would still open
     # and read a file of the name given), and the bytes are those of the closed file.
+    # The HDF5 1.8 format at least: its metadata (superblock, object headers, B-trees,
+    # heaps of links) carry checksums, so that damage is found rather than read as data.
     buffer = io.BytesIO()
-    with h5py.File(buffer, "w") as f:
+    with h5py.File(buffer, "w", libver=("v108", "latest")) as f:
         _root_attrs(f, sources, attrs or {})
         for group in groups:
             _write_group(f, group)
