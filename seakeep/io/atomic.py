@@ -142,11 +142,13 @@ def _write_and_replace(
         view = memoryview(data).cast("B")
         while view:
             view = view[os.write(fd, view) :]
-        if mode is not None:
+        if mode is not None and hasattr(os, "fchmod"):
             os.fchmod(fd, mode)  # keep the mode of the file replaced
         os.fsync(fd)  # the data on disk before the name points at it
         os.close(fd)
         fd = -1
+        if mode is not None and not hasattr(os, "fchmod"):
+            os.chmod(tmp, mode)
         os.replace(tmp, path)
     except BaseException:
         if fd >= 0:

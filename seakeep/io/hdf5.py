@@ -213,7 +213,8 @@ def _check_hdf5_file(path: Path) -> int:
             raise InputError("empty file: not an HDF5 results file", file=path)
         offset = 0
         while offset + len(HDF5_SIGNATURE) <= st.st_size:
-            if os.pread(fd, len(HDF5_SIGNATURE), offset) == HDF5_SIGNATURE:
+            os.lseek(fd, offset, os.SEEK_SET)
+            if os.read(fd, len(HDF5_SIGNATURE)) == HDF5_SIGNATURE:
                 return st.st_size
             offset = max(512, 2 * offset)
         raise InputError("not an HDF5 file (no HDF5 signature)", file=path)
