@@ -60,7 +60,7 @@ def hydrostatics(out: Path, *extra: str) -> Path:
 
 @pytest.fixture(scope="module")
 def good(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """A small valid results file (16 kB), as `seakeep hydrostatics` writes it."""
+    """A small valid results file (14 kB), as `seakeep hydrostatics` writes it."""
     return hydrostatics(tmp_path_factory.mktemp("good") / "box-barge.h5")
 
 
@@ -296,6 +296,15 @@ FOREIGN: dict[str, Kind] = {
         _patched(lambda f: f.attrs.__setitem__("long", np.ones(4321, "i1")), 4321, 1 << 50),
         2,
         "corrupt HDF5",
+    ),
+    "sparse-huge-dataset": Kind(  # valid HDF5: 8 TiB of unwritten chunks in a 20 kB file
+        _amend(
+            lambda f: _hydro(f).create_dataset(
+                "sparse", shape=(1 << 40,), dtype="f8", chunks=(1024,)
+            )
+        ),
+        2,
+        "holds 8 TiB, more than seakeep reads (1 GiB)",
     ),
     "bad-utf8-name": Kind(_amend(_bad_name), 2, "not UTF-8"),
     "bad-utf8-attribute": Kind(
