@@ -9,9 +9,9 @@ from __future__ import annotations
 import errno
 import functools
 import os
+import secrets
 import stat
 import sys
-import tempfile
 from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any, ParamSpec, TextIO, TypeVar
@@ -265,6 +265,8 @@ def prepare_output(output: str | None, inp: Path, case: Case) -> Path:
         output.endswith(("/", os.sep, "/.", "/..")) or output in (".", "..")
     ):
         raise InputError(f"'{output}' is a folder: give a file name", key=key)
+    from seakeep.io.atomic import check_target
+
     path = output_path(output, inp)
     if any(len(os.fsencode(part)) > MAX_NAME for part in path.parts):
         raise InputError(f"a name in the path is longer than {MAX_NAME} bytes", key=key)
@@ -293,10 +295,13 @@ def prepare_output(output: str | None, inp: Path, case: Case) -> Path:
                 "choose another results file",
                 key=key,
             )
+    check_target(path)
+    # The probe is named like the writer's temps, so a run killed here leaves nothing that
+    # the next write to this target does not sweep away.
+    probe = parent / f".{path.name}.{os.getpid()}.{secrets.token_hex(8)}.tmp"
     try:
-        prefix = f".{path.name[:100]}."
-        with tempfile.NamedTemporaryFile(dir=parent, prefix=prefix, suffix=".probe"):
-            pass
+        os.close(os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+        probe.unlink()
     except OSError as exc:
         raise InputError(f"cannot write in '{parent}' ({exc.strerror or exc})", key=key) from None
     return path

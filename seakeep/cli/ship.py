@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import numpy as np
 import typer
+from rich.text import Text
 
 from seakeep.cli.app import (
     InputFile,
@@ -224,10 +225,10 @@ def show(
     # Every way the file can be wrong is an InputError naming it (read_results).
     attrs, groups = read_results(file, timeout=timeout)
     version = printable(attrs.get("seakeep_version", "?"))
-    out.print(f"[bold]{printable(file)}[/]  seakeep {version}", highlight=False)
+    out.print(Text.assemble((printable(file), "bold"), f"  seakeep {version}"))
     for key in sorted(k for k in attrs if k.endswith("_name") and k.startswith("input_")):
         i = key.split("_")[1]
         sha = printable(str(attrs.get(f"input_{i}_sha256"))[:16])
-        out.print(f"  input {printable(attrs[key])}  sha256 {sha}...", highlight=False)
+        out.print(f"  input {printable(attrs[key])}  sha256 {sha}...")
     for name, variables in groups.items():
         out.print(variables_table(name, variables))

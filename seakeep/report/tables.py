@@ -10,6 +10,7 @@ from rich import box
 from rich.table import Table
 
 from seakeep.hydrostatics import QUANTITIES, Hydrostatics
+from seakeep.report.text import literal
 
 if TYPE_CHECKING:
     from seakeep.model.hull import Section
@@ -100,10 +101,9 @@ def variables_table(group: str, variables: Mapping[str, StoredVariableLike]) -> 
 
 
 def printable(value: object) -> str:
-    """Text from a file as rich markup that prints as written: brackets escaped, control
-    characters (a terminal escape sequence in a damaged name) shown as \\x.. escapes."""
-    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in str(value))
-    return escape(text)
+    """Text from a file as it is written (the consoles take no markup), control and invisible
+    characters (a terminal escape sequence in a damaged name) shown as escapes."""
+    return literal(str(value))
 
 
 def _summary(data: np.ndarray) -> str:
