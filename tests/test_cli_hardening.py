@@ -111,12 +111,17 @@ def test_output_equal_to_an_input_file_is_refused_and_the_input_kept(cli, tmp_pa
      ("nowhere/out.h5", "does not exist"), ("afile/out.h5", "is not a folder"),
      ("ro.h5", "is read-only")],
 )  # fmt: skip
-def test_unusable_output_paths_are_bad_input_before_computing(tmp_path, target, message):
+def test_unusable_output_paths_are_bad_input_before_computing(cli, tmp_path, target, message):
     (tmp_path / "afile").write_text("x")
     (tmp_path / "ro.h5").write_text("earlier results")
     os.chmod(tmp_path / "ro.h5", 0o444)
-    result = seakeep("rao", str(WIGLEY), "-o", target, cwd=tmp_path, capture_output=True, text=True)
-    assert result.returncode == 2
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        result = cli("rao", WIGLEY, "-o", target)
+    finally:
+        os.chdir(cwd)
+    assert result.exit_code == 2
     assert message in one_error(result) and "--output" in one_error(result)
     assert "RAO peaks" not in result.stdout  # refused before anything was computed
     assert (tmp_path / "ro.h5").read_text() == "earlier results"

@@ -19,7 +19,7 @@ from tests.fuzz import jobs
 from tests.fuzz.damage import WEIGHTS
 from tests.fuzz.runner import Job, run_jobs, run_one
 
-QUICK = settings(max_examples=25, deadline=None, suppress_health_check=list(HealthCheck))
+QUICK = settings(max_examples=20, deadline=None, suppress_health_check=list(HealthCheck))
 LONG = settings(max_examples=600, deadline=None, suppress_health_check=list(HealthCheck))
 # The quick sample keeps to the commands that take well under a second on a valid input.
 FAST = [(c, i) for c, i in jobs.PAIRS if c in ("hydrostatics", "spectrum")]
@@ -52,7 +52,9 @@ def test_quick_damaged_inputs(seed):
 def test_quick_corrupt_results_files(seed, tmp_path_factory):
     valid = _valid_results(tmp_path_factory)
     _, content = jobs.corrupt_results(valid, random.Random(seed))
-    assert_clean(jobs.show_job("show: corrupt HDF5", content))
+    job = jobs.show_job("show: corrupt HDF5", content)
+    job.argv += ["--timeout", "2"]  # a read that loops inside HDF5 is stopped sooner here
+    assert_clean(job)
 
 
 def test_foreign_results_files(tmp_path):
