@@ -9,7 +9,6 @@ from __future__ import annotations
 import errno
 import functools
 import os
-import secrets
 import stat
 import sys
 from collections.abc import Callable, Iterable, Sequence
@@ -296,14 +295,14 @@ def prepare_output(output: str | None, inp: Path, case: Case) -> Path:
                 key=key,
             )
     check_target(path)
-    # The probe is named like the writer's temps, so a run killed here leaves nothing that
-    # the next write to this target does not sweep away.
-    probe = parent / f".{path.name}.{os.getpid()}.{secrets.token_hex(8)}.tmp"
+    # No probe file: a signal between creating and removing it would leave one behind.
     try:
-        os.close(os.open(probe, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
-        probe.unlink()
-    except OSError as exc:
-        raise InputError(f"cannot write in '{parent}' ({exc.strerror or exc})", key=key) from None
+        read_only = bool(os.statvfs(parent).f_flag & os.ST_RDONLY)
+    except OSError:
+        read_only = False
+    if read_only or not os.access(parent, os.W_OK | os.X_OK):
+        why = "a read-only file system" if read_only else "permission denied"
+        raise InputError(f"cannot write in '{parent}' ({why})", key=key)
     return path
 
 
