@@ -218,3 +218,35 @@ def test_non_finite_results_are_a_numerical_failure():
         check_finite([_group("hydrostatics", [1.0, np.nan, 2.0])])
     with pytest.raises(ComputationError, match="comfort stage gave 1 non-finite"):
         check_finite([_group("comfort", [1.0, np.inf, 2.0])])
+
+
+def test_control_characters_and_empty_names_are_bad_input(cli, tmp_path):
+    """The 10000-run campaign's exit-1 runs: a NUL in a sea-state name failed in the HDF5
+    writer ("VLEN strings do not support embedded NULLs"), an empty criterion name in a
+    ValueError of the model."""
+    text = (
+        (CASES / "series60-operability.toml")
+        .read_text()
+        .replace("../hulls/", HULLS.as_posix() + "/")
+    )
+    case = tmp_path / "case.toml"
+    case.write_text(text.replace('name = "rough"', 'name = "\\u0000rough"'))
+    message = one_error(cli("response", case, "-o", tmp_path / "x.h5"))
+    assert "sea_states[1].name: holds the control character U+0000" in message
+    case.write_text(text.replace('name = "bow deck wetness"', 'name = ""'))
+    message = one_error(cli("comfort", case, "-o", tmp_path / "x.h5"))
+    assert "case.toml:80: criteria[1].name: must not be empty" in message
+    assert not (tmp_path / "x.h5").exists()
+
+
+def test_the_memory_of_strips_at_every_wave_is_counted(cli, tmp_path):
+    """A run of 21 strips at 100000 waves needed 4.5 GiB for panel potentials alone."""
+    text = (
+        (CASES / "box-barge-beam-seas.toml")
+        .read_text()
+        .replace("../hulls/", HULLS.as_posix() + "/")
+    )
+    case = tmp_path / "case.toml"
+    case.write_text(text.replace("num = 71", "num = 100000"))
+    result = cli("run", case, "-o", tmp_path / "x.h5")
+    assert result.exit_code == 2 and "of memory" in one_error(result)

@@ -233,7 +233,7 @@ def _points(tables: list[Table], hull: Hull, draught: float) -> tuple[Point, ...
     points: list[Point] = []
     first: dict[str, int] = {}
     for i, t in enumerate(tables):
-        name = t.string("name")
+        name = t.string("name", nonempty=True)
         if not name.strip():
             raise t.error("name", "a point needs a non-empty name")
         if name in first:

@@ -145,7 +145,11 @@ def _condition(
     t: Table, hull: Hull, default_name: str | None, env: Environment
 ) -> tuple[LoadingCondition, tuple[str, ...]]:
     base = hull.mass
-    name = t.string("name") if default_name is None else t.string("name", default_name)
+    name = (
+        t.string("name", nonempty=True)
+        if default_name is None
+        else t.string("name", default_name, nonempty=True)
+    )
     if not name.strip():
         raise t.error("name", "a loading condition needs a non-empty name")
     draught = t.number("draught", hull.draught, positive=True, unit="m")

@@ -37,7 +37,7 @@ def load_hull(path: str | Path) -> Hull:
 
 def hull_from_source(source: Source) -> Hull:
     root = Table(source, source.data)
-    name = root.string("name")
+    name = root.string("name", nonempty=True)
     description = root.string("source", "")
     p = root.table("particulars", required=True)
     lpp = p.number("lpp", positive=True, unit="m")

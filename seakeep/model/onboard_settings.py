@@ -181,7 +181,7 @@ def _point_name(t: Table, key: str, names: set[str]) -> str:
 
 def _criterion(t: Table, names: set[str], env: Environment) -> Criterion:
     table = quantities(env.g)
-    name = t.string("name")
+    name = t.string("name", nonempty=True)
     kind = t.string("quantity", choices=tuple(table))
     q = table[kind]
     statistic = t.string("statistic", q.statistics[0], choices=q.statistics)

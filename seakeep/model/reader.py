@@ -137,13 +137,23 @@ class Table:
         return value
 
     def string(
-        self, key: str, default: _D | _Missing = _MISSING, choices: Sequence[str] | None = None
+        self,
+        key: str,
+        default: _D | _Missing = _MISSING,
+        choices: Sequence[str] | None = None,
+        *,
+        nonempty: bool = False,
     ) -> str | _D:
         value = self._get(key, default)
         if value is default and default is not _MISSING:
             return default
         if not isinstance(value, str):
             raise self.error(key, f"expected a string, found {value!r}")
+        odd = [ch for ch in value if ch not in "\t\n" and not ch.isprintable() and ord(ch) < 0xA0]
+        if odd:  # NUL cannot be stored in the results file; ESC & co. would act on a terminal
+            raise self.error(key, f"holds the control character U+{ord(odd[0]):04X}: remove it")
+        if nonempty and not value.strip():
+            raise self.error(key, "must not be empty")
         if choices is not None and value not in choices:
             raise self.error(key, f"expected one of {', '.join(choices)}; found '{value}'")
         return value

@@ -112,7 +112,7 @@ def _sea_state_warnings(t: Table, sea: SeaState, g: float) -> tuple[str, ...]:
 
 
 def _sea_state(t: Table, env: Environment) -> SeaState:
-    name = t.string("name")
+    name = t.string("name", nonempty=True)
     if not name.strip():
         raise t.error("name", "a sea state needs a non-empty name")
     kind = t.string("spectrum", choices=(*SPECTRUM_KEYS, *_ALIASES))

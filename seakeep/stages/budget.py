@@ -31,7 +31,8 @@ SECONDS_PER_DRAUGHT_STATION = 1.3e-3  # hydrostatics: one draught of one station
 SECONDS_PER_SECTION_SOLVE = 3.0e-4  # one strip at one frequency, DEFAULT_SEGMENTS panels
 SECONDS_PER_STRIP_WAVE = 3.0e-5  # one strip at one (frequency, speed, heading)
 BYTES_PER_SECTION_SOLVE = 6_000  # coefficients, wave amplitudes and potentials kept
-BYTES_PER_STRIP_WAVE = 600  # forces, motions and derived channels per strip and wave
+BYTES_PER_STRIP_WAVE = 5_000  # per strip and wave: panel potentials of 3 modes (2304 B at 24
+# panels a side) and their temporaries; a 21-strip run of 100000 waves needed 4.5 GiB of these
 BYTES_PER_WAVE = 20_000  # per (frequency, speed, heading): RAOs, points, statistics
 BASE_BYTES = 300 << 20  # the interpreter, numpy, scipy and the section blocks
 
