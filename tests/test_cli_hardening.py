@@ -159,14 +159,18 @@ def test_a_full_stdout_is_an_error_after_the_results_are_written(tmp_path):
 # -- text on the terminal ----------------------------------------------------------------
 def test_markup_escape_sequences_and_invisible_characters_print_literally(cli, tmp_path):
     hull = tmp_path / "hull.toml"
-    odd = "[bold red]Red[/] [link=file:///x]l[/link] :smile: \\u001b[31mESC \\u202eRTL"
+    odd = "[bold red]Red[/] [link=file:///x]l[/link] :smile: \\u202eRTL"
     hull.write_text(BARGE.read_text().replace('name = "', f'name = "{odd} ', 1))
-    result = cli("hydrostatics", hull, "-o", tmp_path / "x.h5")
+    result = cli("hydrostatics", hull, "-o", tmp_path / "\x1b[31mred.h5")
     assert result.exit_code == 0, result.stderr
     text = result.stdout
     assert "[bold red]Red[/] [link=file:///x]l[/link] :smile:" in text
-    assert "\\x1b[31mESC" in text and "\\u202eRTL" in text
-    assert "\x1b" not in text + result.stderr and "\u202e" not in text
+    assert "\\u202eRTL" in text and "\u202e" not in text
+    assert "wrote " in result.stderr and "\\x1b[31mred.h5" in result.stderr
+    assert "\x1b" not in text + result.stderr
+    # control characters in a name are refused where read (NUL could not even be stored)
+    hull.write_text(BARGE.read_text().replace('name = "', 'name = "\\u001b[31m', 1))
+    assert "holds the control character U+001B" in one_error(cli("hydrostatics", hull))
 
 
 def test_a_line_100_error_prints_its_colon_number_colon(cli, tmp_path):
