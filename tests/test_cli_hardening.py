@@ -254,3 +254,21 @@ def test_the_memory_of_strips_at_every_wave_is_counted(cli, tmp_path):
     case.write_text(text.replace("num = 71", "num = 100000"))
     result = cli("run", case, "-o", tmp_path / "x.h5")
     assert result.exit_code == 2 and "of memory" in one_error(result)
+
+
+def test_ranges_that_overflow_or_underflow(cli, tmp_path):
+    """The confirming campaign's exit-1 runs: a step of 1e-308 overflowed in the range
+    (OverflowError), a draught of 1e-308 m underflowed the volume to 0 (ValueError)."""
+    text = (
+        (CASES / "box-barge-beam-seas.toml")
+        .read_text()
+        .replace("../hulls/", HULLS.as_posix() + "/")
+    )
+    line = next(i for i, s in enumerate(text.splitlines(), 1) if s.startswith("draughts"))
+    case = tmp_path / "case.toml"
+    case.write_text(text.replace("step = 1.0 }", "step = 1e-308 }"))
+    message = one_error(cli("hydrostatics", case, "-o", tmp_path / "x.h5"))
+    assert f"case.toml:{line}: hydrostatics.draughts.step: step 1e-308 gives inf values" in message
+    case.write_text(text.replace("start = 1.0, stop = 9.0", "start = 1e-308, stop = 9.0"))
+    message = one_error(cli("hydrostatics", case, "-o", tmp_path / "x.h5"))
+    assert f"case.toml:{line}: hydrostatics.draughts: draughts must lie in [1e-05, 10] m" in message

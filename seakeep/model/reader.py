@@ -294,9 +294,10 @@ class Table:
             grid: np.ndarray = np.linspace(start, stop, sub.integer("num", low=1, high=100_000))
         else:
             step = sub.number("step", positive=True, unit=unit)
-            count = math.floor((stop - start) / step + 1e-9) + 1
-            if count > 100_000:
-                raise sub.error("step", f"step {step:g} gives {count} values (max 100000)")
+            span = (stop - start) / step  # may overflow to inf for a tiny step
+            if not span < 100_000:
+                raise sub.error("step", f"step {step:g} gives {span + 1:.3g} values (max 100000)")
+            count = math.floor(span + 1e-9) + 1
             grid = start + step * np.arange(count)
         sub.finish()
         return grid

@@ -38,16 +38,24 @@ class HydrostaticsRun:
     warnings: tuple[str, ...] = ()
 
 
+MIN_DRAUGHT_OF_DEPTH = 1e-6
+
+
 def run_hydrostatics(case: Case, draughts: np.ndarray | None = None) -> HydrostaticsRun:
     """Particulars at the case draught, or curves of form over ``draughts``."""
     grid = draughts if draughts is not None else case.hydrostatics.draughts
+    lowest = MIN_DRAUGHT_OF_DEPTH * case.hull.depth  # below it the volume underflows to 0
     if grid is not None and not (
-        np.all(np.isfinite(grid)) and np.all(grid > 0) and np.all(grid <= case.hull.depth)
+        np.all(np.isfinite(grid)) and np.all(grid >= lowest) and np.all(grid <= case.hull.depth)
     ):
         raise InputError(
-            f"draughts must lie in (0, {case.hull.depth:g} m] (the depth)",
+            f"draughts must lie in [{lowest:.3g}, {case.hull.depth:g}] m (a millionth of the "
+            "depth, the depth)",
             key="--draughts" if draughts is not None else "hydrostatics.draughts",
             file=None if draughts is not None else case.path,
+            line=None
+            if draughts is not None
+            else case.source.line_of(("hydrostatics", "draughts")),
         )
     c = case.condition
     h = hydrostatics(
