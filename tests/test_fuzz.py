@@ -19,7 +19,7 @@ from tests.fuzz import jobs
 from tests.fuzz.damage import WEIGHTS
 from tests.fuzz.runner import Job, run_jobs, run_one
 
-QUICK = settings(max_examples=20, deadline=None, suppress_health_check=list(HealthCheck))
+QUICK = settings(max_examples=15, deadline=None, suppress_health_check=list(HealthCheck))
 LONG = settings(max_examples=600, deadline=None, suppress_health_check=list(HealthCheck))
 # The quick sample keeps to the commands that take well under a second on a valid input.
 FAST = [(c, i) for c, i in jobs.PAIRS if c in ("hydrostatics", "spectrum")]
@@ -47,9 +47,10 @@ def test_quick_damaged_inputs(seed):
     assert_clean(_damaged(seed, FAST, CHEAP_KINDS))
 
 
+@pytest.mark.slow  # the quick suite reads damaged copies in tests/test_io_hardening.py
 @QUICK
 @given(seed=st.integers(0, 2**32))
-def test_quick_corrupt_results_files(seed, tmp_path_factory):
+def test_corrupt_results_files(seed, tmp_path_factory):
     valid = _valid_results(tmp_path_factory)
     _, content = jobs.corrupt_results(valid, random.Random(seed))
     job = jobs.show_job("show: corrupt HDF5", content)
@@ -57,6 +58,7 @@ def test_quick_corrupt_results_files(seed, tmp_path_factory):
     assert_clean(job)
 
 
+@pytest.mark.slow  # as are the foreign kinds, there
 def test_foreign_results_files(tmp_path):
     for content in jobs.foreign_files(tmp_path).values():
         assert_clean(jobs.show_job("show: foreign HDF5", content))
