@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 
 # Unit costs on the reference machine (benchmarks/bench_budget.py measures them).
 SECONDS_PER_DRAUGHT_STATION = 1.3e-3  # hydrostatics: one draught of one station
-SECONDS_PER_SECTION_SOLVE = 3.0e-4  # one strip at one frequency, DEFAULT_SEGMENTS panels
+SECONDS_PER_SECTION_SOLVE = 1.0e-3  # one strip at one frequency (refined panels at high ω included)
 SECONDS_PER_STRIP_WAVE = 3.0e-5  # one strip at one (frequency, speed, heading)
 BYTES_PER_SECTION_SOLVE = 6_000  # coefficients, wave amplitudes and potentials kept
 BYTES_PER_STRIP_WAVE = 5_000  # per strip and wave: panel potentials of 3 modes (2304 B at 24
