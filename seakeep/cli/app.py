@@ -156,7 +156,7 @@ def guarded(fn: Callable[_P, _R]) -> Callable[_P, _R]:
         except (typer.Exit, typer.Abort):
             raise
         except KeyboardInterrupt:
-            say("interrupted", "(no results file was written)", "bold red")
+            say("interrupted", "(a results file being written is left as it was)", "bold red")
             raise typer.Exit(130) from None
         except Exception as exc:
             if DEBUG["on"]:
