@@ -14,6 +14,7 @@ import pytest
 from scipy import integrate
 from typer.testing import CliRunner
 
+from seakeep.model.case import STAGES
 from seakeep.seas.waves import jonswap
 from tests.conftest import CASES, write_case
 
@@ -31,16 +32,7 @@ ALL_GROUPS = {
     "comfort",
     "operability",
 }
-COMMANDS = (
-    "hydrostatics",
-    "sections",
-    "rao",
-    "spectrum",
-    "response",
-    "wetness",
-    "comfort",
-    "check",
-)
+COMMANDS = STAGES  # each stage has its command, in the order `seakeep run` runs them
 
 
 def invoke(*args):

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seakeep.model.case import load_input
+from seakeep.model.case import STAGES, load_input
 from tests.conftest import CASES, HULLS
 
 BOX = (HULLS / "box-barge.toml").read_text()
@@ -346,20 +346,7 @@ limit = 30.0
 """
 
 
-@pytest.mark.parametrize(
-    "command",
-    [
-        "hydrostatics",
-        "sections",
-        "rao",
-        "spectrum",
-        "response",
-        "wetness",
-        "comfort",
-        "check",
-        "run",
-    ],
-)
+@pytest.mark.parametrize("command", [*STAGES, "run"])  # every command that reads a case
 def test_every_command_prints_the_input_warnings(cli, tmp_path, command):
     result = run(cli, tmp_path, command, case=EVERYTHING)
     assert result.exit_code == 0, result.stderr

@@ -13,21 +13,12 @@ import stat
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from seakeep.model.case import STAGES
 from tests.fuzz.damage import TOML_DAMAGE, WEIGHTS
 from tests.fuzz.runner import REPO, Job
 
 HULL_COMMANDS = ("hydrostatics", "sections")
-CASE_COMMANDS = (
-    "hydrostatics",
-    "sections",
-    "rao",
-    "spectrum",
-    "response",
-    "wetness",
-    "comfort",
-    "check",
-    "run",
-)
+CASE_COMMANDS = (*STAGES, "run")  # each stage has its command
 
 # (command, input) pairs that run undamaged (exit 0, or 3 for a failed criterion of `check`).
 PAIRS: list[tuple[str, str]] = (
